@@ -1,0 +1,15 @@
+# VesselMorphZeroD: svZeroDSolver-compatible 0D hemodynamics (plain C++17 + Eigen, no VTK).
+add_library(VesselMorphZeroD STATIC
+  ZeroDModel.cxx
+  ZeroDJson.cxx
+  ZeroDBlocks.cxx
+  ZeroDSparseSystem.cxx
+  ZeroDSolver.cxx
+  ZeroDCsv.cxx)
+target_include_directories(VesselMorphZeroD PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(VesselMorphZeroD PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_options(VesselMorphZeroD PRIVATE -Wall -Wextra)
+
+add_executable(vesselmorph-zerod ZeroDMain.cxx)
+target_link_libraries(vesselmorph-zerod PRIVATE VesselMorphZeroD)
+install(TARGETS vesselmorph-zerod)

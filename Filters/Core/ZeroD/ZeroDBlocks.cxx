@@ -1,0 +1,899 @@
+#include "ZeroDBlocks.h"
+#include "ZeroDBlockTypes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace vesselmorph::zerod
+{
+
+// ---------------------------------------------------------------------------------------------
+// Parameter
+
+Parameter::Parameter(const ParameterValue& input, double cardiacPeriod)
+  : period_(cardiacPeriod)
+{
+  values_ = input.values;
+  if (values_.size() > 1 && input.isTimeSeries())
+  {
+    times_ = input.times;
+    period_ = times_.back() - times_.front();
+  }
+  mean_ = std::accumulate(values_.begin(), values_.end(), 0.0) / double(values_.size());
+  current_ = evaluate(0.0);
+}
+
+double Parameter::evaluate(double time) const
+{
+  if (times_.empty())
+  {
+    return values_.front();
+  }
+  const double t = times_.front() + std::fmod(time - times_.front(), period_);
+  auto upper = std::lower_bound(times_.begin(), times_.end(), t);
+  size_t k = std::min<size_t>(upper - times_.begin(), times_.size() - 1);
+  if (times_[k] == t)
+  {
+    return values_[k];
+  }
+  const size_t m = k ? k - 1 : 1; // before the first sample: extrapolate the first segment
+  return values_[m] + (values_[k] - values_[m]) / (times_[k] - times_[m]) * (t - times_[m]);
+}
+
+void Parameter::update(double time)
+{
+  if (steady_)
+  {
+    current_ = steadyOverride_ ? *steadyOverride_ : mean_;
+  }
+  else
+  {
+    current_ = evaluate(time);
+  }
+}
+
+void Parameter::setSteady(bool steady, std::optional<double> steadyOverride)
+{
+  steady_ = steady;
+  steadyOverride_ = steadyOverride;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Block
+
+Block::Block(std::string name)
+  : name_(std::move(name))
+{
+}
+
+void Block::assignDofs(std::vector<int> variables, std::vector<int> equations)
+{
+  var_ = std::move(variables);
+  eq_ = std::move(equations);
+}
+
+void Block::updateParameters(double time)
+{
+  for (auto& parameter : parameters_)
+  {
+    parameter.update(time);
+  }
+}
+
+void Block::setSteady(bool steady)
+{
+  steady_ = steady;
+  for (auto& parameter : parameters_)
+  {
+    parameter.setSteady(steady);
+  }
+}
+
+int Block::addParameter(const ParameterValue& input, double cardiacPeriod)
+{
+  parameters_.emplace_back(input, cardiacPeriod);
+  return static_cast<int>(parameters_.size()) - 1;
+}
+
+namespace
+{
+
+double sign(double x)
+{
+  return (0.0 < x) - (x < 0.0);
+}
+
+/// Reads parameters by name, with the catalogue's defaults for optional ones.
+class ParameterReader
+{
+public:
+  ParameterReader(const std::string& type, const ParameterMap& parameters)
+    : spec_(*findBlockType(type))
+    , parameters_(parameters)
+  {
+  }
+
+  ParameterValue operator[](const std::string& name) const
+  {
+    auto it = parameters_.find(name);
+    if (it != parameters_.end())
+    {
+      return it->second;
+    }
+    const ParameterSpec* parameter = spec_.find(name);
+    return ParameterValue(parameter ? parameter->defaultValue : 0.0);
+  }
+
+  double scalar(const std::string& name) const { return (*this)[name].values.front(); }
+
+private:
+  const BlockTypeSpec& spec_;
+  const ParameterMap& parameters_;
+};
+
+// Variables of a two-port block.
+enum TwoPort
+{
+  P_IN = 0,
+  Q_IN = 1,
+  P_OUT = 2,
+  Q_OUT = 3
+};
+
+/// @brief svZeroDSolver BloodVessel: R, C, L and a stenosis term S·|Q_in|·Q_in.
+///   P_in − P_out − (R + S|Q_in|)·Q_in − L·dQ_out/dt = 0
+///   Q_in − Q_out − C·dP_in/dt + C·(R + 2S|Q_in|)·dQ_in/dt = 0
+class BloodVessel : public Block
+{
+public:
+  BloodVessel(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , resistance_(addParameter(p["R_poiseuille"], period))
+    , capacitance_(addParameter(p["C"], period))
+    , inductance_(addParameter(p["L"], period))
+    , stenosis_(addParameter(p["stenosis_coefficient"], period))
+  {
+  }
+
+  int numberOfEquations() const override { return 2; }
+  bool hasSolutionTerms() const override { return param(stenosis_) != 0.0; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    const double R = param(resistance_);
+    const double C = param(capacitance_);
+    s.E(eq_[0], var_[Q_OUT]) = -param(inductance_);
+    s.E(eq_[1], var_[P_IN]) = -C;
+    s.E(eq_[1], var_[Q_IN]) = C * R;
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[0], var_[Q_IN]) = -R;
+    s.F(eq_[0], var_[P_OUT]) = -1.0;
+    s.F(eq_[1], var_[Q_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_OUT]) = -1.0;
+  }
+
+  void assembleSolution(
+    SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd& ydot) override
+  {
+    const double C = param(capacitance_);
+    const double S = param(stenosis_);
+    const double q = y[var_[Q_IN]];
+    const double dq = ydot[var_[Q_IN]];
+    s.C(eq_[0]) = -S * std::abs(q) * q;
+    s.C(eq_[1]) = 2.0 * C * S * std::abs(q) * dq;
+    s.dCdy(eq_[0], var_[Q_IN]) = -2.0 * S * std::abs(q);
+    s.dCdy(eq_[1], var_[Q_IN]) = 2.0 * C * S * sign(q) * dq;
+    s.dCdydot(eq_[1], var_[Q_IN]) = 2.0 * C * S * std::abs(q);
+  }
+
+private:
+  int resistance_, capacitance_, inductance_, stenosis_;
+};
+
+/// @brief svZeroDSolver BloodVesselCRL: capacitor at the inlet, then R, stenosis and L.
+///   P_in − P_out − (R + S|Q_out|)·Q_out − L·dQ_out/dt = 0
+///   Q_in − Q_out − C·dP_in/dt = 0
+class BloodVesselCRL : public Block
+{
+public:
+  BloodVesselCRL(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , resistance_(addParameter(p["R_poiseuille"], period))
+    , capacitance_(addParameter(p["C"], period))
+    , inductance_(addParameter(p["L"], period))
+    , stenosis_(addParameter(p["stenosis_coefficient"], period))
+  {
+  }
+
+  int numberOfEquations() const override { return 2; }
+  bool hasSolutionTerms() const override { return param(stenosis_) != 0.0; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.E(eq_[0], var_[Q_OUT]) = -param(inductance_);
+    s.E(eq_[1], var_[P_IN]) = -param(capacitance_);
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[0], var_[Q_OUT]) = -param(resistance_);
+    s.F(eq_[0], var_[P_OUT]) = -1.0;
+    s.F(eq_[1], var_[Q_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_OUT]) = -1.0;
+  }
+
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    const double S = param(stenosis_);
+    const double q = y[var_[Q_OUT]];
+    s.C(eq_[0]) = -S * std::abs(q) * q;
+    s.dCdy(eq_[0], var_[Q_OUT]) = -2.0 * S * std::abs(q);
+  }
+
+private:
+  int resistance_, capacitance_, inductance_, stenosis_;
+};
+
+/// @brief NORMAL_JUNCTION: all pressures equal, inflows sum to outflows.
+class NormalJunction : public Block
+{
+public:
+  using Block::Block;
+
+  int numberOfEquations() const override
+  {
+    return static_cast<int>(inletNodes.size() + outletNodes.size());
+  }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    const int ports = numberOfEquations();
+    const int inlets = static_cast<int>(inletNodes.size());
+    for (int i = 0; i + 1 < ports; ++i)
+    {
+      s.F(eq_[i], var_[0]) = 1.0;
+      s.F(eq_[i], var_[2 * i + 2]) = -1.0;
+    }
+    for (int port = 0; port < ports; ++port)
+    {
+      s.F(eq_[ports - 1], var_[2 * port + 1]) = port < inlets ? 1.0 : -1.0;
+    }
+  }
+};
+
+/// @brief BloodVesselJunction: one inlet; per outlet i a resistance, inductance and stenosis.
+///   Q_in − Σ Q_i = 0;   P_in − P_i − (R_i + S_i|Q_i|)·Q_i − L_i·dQ_i/dt = 0
+class BloodVesselJunction : public Block
+{
+public:
+  BloodVesselJunction(const std::string& name, const ParameterReader& p)
+    : Block(name)
+    , resistances_(p["R_poiseuille"].values)
+    , inductances_(p["L"].values)
+    , stenoses_(p["stenosis_coefficient"].values)
+  {
+  }
+
+  int numberOfEquations() const override { return static_cast<int>(outletNodes.size()) + 1; }
+  bool hasSolutionTerms() const override
+  {
+    return std::any_of(stenoses_.begin(), stenoses_.end(), [](double s) { return s != 0.0; });
+  }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[Q_IN]) = 1.0;
+    for (size_t i = 0; i < outletNodes.size(); ++i)
+    {
+      const int pOut = var_[2 + 2 * i];
+      const int qOut = var_[3 + 2 * i];
+      s.F(eq_[0], qOut) = -1.0;
+      s.F(eq_[i + 1], var_[P_IN]) = 1.0;
+      s.F(eq_[i + 1], pOut) = -1.0;
+      s.F(eq_[i + 1], qOut) = -resistances_[i];
+      s.E(eq_[i + 1], qOut) = -inductances_[i];
+    }
+  }
+
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    for (size_t i = 0; i < outletNodes.size(); ++i)
+    {
+      const int qOut = var_[3 + 2 * i];
+      const double q = y[qOut];
+      s.C(eq_[i + 1]) = -stenoses_[i] * std::abs(q) * q;
+      s.dCdy(eq_[i + 1], qOut) = -2.0 * stenoses_[i] * std::abs(q);
+    }
+  }
+
+private:
+  std::vector<double> resistances_, inductances_, stenoses_;
+};
+
+/// @brief resistive_junction: every port connects through its own resistance to a common
+/// internal pressure; inflows sum to outflows.
+class ResistiveJunction : public Block
+{
+public:
+  ResistiveJunction(const std::string& name, const ParameterReader& p)
+    : Block(name)
+    , resistances_(p["R"].values)
+  {
+  }
+
+  int numberOfEquations() const override
+  {
+    return static_cast<int>(inletNodes.size() + outletNodes.size()) + 1;
+  }
+  std::vector<std::string> internalVariableNames() const override { return { "pressure_c" }; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    const int ports = numberOfEquations() - 1;
+    const int inlets = static_cast<int>(inletNodes.size());
+    const int centre = var_.back();
+    for (int i = 0; i < ports; ++i)
+    {
+      const double direction = i < inlets ? 1.0 : -1.0;
+      s.F(eq_[i], var_[2 * i]) = direction;
+      s.F(eq_[i], var_[2 * i + 1]) = -resistances_[i];
+      s.F(eq_[i], centre) = -direction;
+      s.F(eq_[ports], var_[2 * i + 1]) = direction;
+    }
+  }
+
+private:
+  std::vector<double> resistances_;
+};
+
+/// @brief FLOW: prescribed flow Q(t) at the node.
+class FlowBC : public Block
+{
+public:
+  FlowBC(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , flow_(addParameter(p["Q"], period))
+  {
+  }
+  int numberOfEquations() const override { return 1; }
+  void assembleConstant(SparseSystem& s) override { s.F(eq_[0], var_[1]) = 1.0; }
+  void assembleTime(SparseSystem& s, double) override { s.C(eq_[0]) = -param(flow_); }
+
+private:
+  int flow_;
+};
+
+/// @brief PRESSURE: prescribed pressure P(t) at the node.
+class PressureBC : public Block
+{
+public:
+  PressureBC(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , pressure_(addParameter(p["P"], period))
+  {
+  }
+  int numberOfEquations() const override { return 1; }
+  void assembleConstant(SparseSystem& s) override { s.F(eq_[0], var_[0]) = 1.0; }
+  void assembleTime(SparseSystem& s, double) override { s.C(eq_[0]) = -param(pressure_); }
+
+private:
+  int pressure_;
+};
+
+/// @brief RESISTANCE: P − R·Q − Pd = 0.
+class ResistanceBC : public Block
+{
+public:
+  ResistanceBC(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , resistance_(addParameter(p["R"], period))
+    , distalPressure_(addParameter(p["Pd"], period))
+  {
+  }
+  int numberOfEquations() const override { return 1; }
+  void assembleConstant(SparseSystem& s) override { s.F(eq_[0], var_[0]) = 1.0; }
+  void assembleTime(SparseSystem& s, double) override
+  {
+    s.F(eq_[0], var_[1]) = -param(resistance_);
+    s.C(eq_[0]) = -param(distalPressure_);
+  }
+
+private:
+  int resistance_, distalPressure_;
+};
+
+/// @brief RCR Windkessel with internal capacitor pressure Pc:
+///   P − Rp·Q − Pc = 0;   Rd·Q − Pc − Rd·C·dPc/dt + Pd = 0
+/// The steady problem drops the capacitance, as svZeroDSolver does.
+class WindkesselBC : public Block
+{
+public:
+  WindkesselBC(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , proximal_(addParameter(p["Rp"], period))
+    , capacitance_(addParameter(p["C"], period))
+    , distal_(addParameter(p["Rd"], period))
+    , distalPressure_(addParameter(p["Pd"], period))
+  {
+  }
+  int numberOfEquations() const override { return 2; }
+  std::vector<std::string> internalVariableNames() const override { return { "pressure_c" }; }
+
+  void setSteady(bool steady) override
+  {
+    Block::setSteady(steady);
+    if (steady)
+    {
+      parameters_[capacitance_].setSteady(true, 0.0);
+    }
+  }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[0]) = 1.0;
+    s.F(eq_[0], var_[2]) = -1.0;
+    s.F(eq_[1], var_[2]) = -1.0;
+  }
+
+  void assembleTime(SparseSystem& s, double) override
+  {
+    s.E(eq_[1], var_[2]) = -param(distal_) * param(capacitance_);
+    s.F(eq_[0], var_[1]) = -param(proximal_);
+    s.F(eq_[1], var_[1]) = param(distal_);
+    s.C(eq_[1]) = param(distalPressure_);
+  }
+
+private:
+  int proximal_, capacitance_, distal_, distalPressure_;
+};
+
+/// @brief CORONARY (open loop): Ra – Ca – Ram – Cim(Pim) – Rv – Pv with internal
+/// intramyocardial volume, written as svZeroDSolver does (equations scaled by Cim·Rv,
+/// intramyocardial pressure relative to its initial value). CORONARY_VAR_RES varies Ram
+/// over the cycle.
+class OpenLoopCoronaryBC : public Block
+{
+public:
+  OpenLoopCoronaryBC(const std::string& name, const ParameterReader& p, double period,
+    bool variableResistance)
+    : Block(name)
+    , period_(period)
+    , variableResistance_(variableResistance)
+    , ra_(addParameter(p["Ra1"], period))
+    , rv_(addParameter(p["Rv1"], period))
+    , ca_(addParameter(p["Ca"], period))
+    , cim_(addParameter(p["Cc"], period))
+    , pim_(addParameter(p["Pim"], period))
+    , pv_(addParameter(p["P_v"], period))
+  {
+    if (variableResistance_)
+    {
+      ramMin_ = addParameter(p["Ra2_min"], period);
+      ramMax_ = addParameter(p["Ra2_max"], period);
+      contraction_ = addParameter(p["T_vc"], period);
+      relaxation_ = addParameter(p["T_vr"], period);
+    }
+    else
+    {
+      ram_ = addParameter(p["Ra2"], period);
+    }
+  }
+
+  int numberOfEquations() const override { return 2; }
+  std::vector<std::string> internalVariableNames() const override { return { "volume_im" }; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    const double Ra = param(ra_);
+    const double Rv = param(rv_);
+    const double Ca = param(ca_);
+    const double Cim = param(cim_);
+    if (steady_)
+    {
+      s.F(eq_[0], var_[2]) = 1.0;
+      s.F(eq_[1], var_[0]) = -1.0;
+      s.F(eq_[1], var_[1]) = Ra + microvascularResistance(0.0) + Rv;
+      return;
+    }
+    s.F(eq_[0], var_[1]) = Cim * Rv;
+    s.F(eq_[0], var_[2]) = -1.0;
+    s.F(eq_[1], var_[0]) = Cim * Rv;
+    s.F(eq_[1], var_[1]) = -Cim * Rv * Ra;
+    s.E(eq_[0], var_[0]) = -Ca * Cim * Rv;
+    s.E(eq_[0], var_[1]) = Ra * Ca * Cim * Rv;
+    s.E(eq_[0], var_[2]) = -Cim * Rv;
+  }
+
+  void assembleTime(SparseSystem& s, double time) override
+  {
+    const double Pv = param(pv_);
+    if (steady_)
+    {
+      s.C(eq_[1]) = Pv;
+      return;
+    }
+    const double Ram = microvascularResistance(time);
+    const double Rv = param(rv_);
+    const double Cim = param(cim_);
+    const double Pim = param(pim_);
+    s.C(eq_[0]) = Cim * (-Pim + Pv + initialPim_ - initialCimPressure_);
+    s.C(eq_[1]) = Ram * Cim * Pv - Cim * (Rv + Ram) * (Pim + initialCimPressure_ - initialPim_);
+    s.F(eq_[1], var_[2]) = -(Rv + Ram);
+    s.E(eq_[1], var_[2]) = -Cim * Rv * Ram;
+  }
+
+  void setupInitialState(const Eigen::VectorXd& y, const Eigen::VectorXd& ydot) override
+  {
+    const double Ra = param(ra_);
+    const double pressureCa = y[var_[0]] - Ra * y[var_[1]];
+    const double pressureCaRate = ydot[var_[0]] - Ra * ydot[var_[1]];
+    const double flowRam = y[var_[1]] - param(ca_) * pressureCaRate;
+    initialCimPressure_ = pressureCa - microvascularResistance(0.0) * flowRam;
+    initialPim_ = param(pim_);
+  }
+
+private:
+  double microvascularResistance(double time) const
+  {
+    if (!variableResistance_)
+    {
+      return param(ram_);
+    }
+    // Ram(t) interpolates sqrt(Ram) between min and max with a contraction/relaxation cosine.
+    const double tCycle = std::fmod(time, period_);
+    const double Tvc = param(contraction_);
+    const double Tvr = param(relaxation_);
+    double activation = 0.0;
+    if (tCycle <= Tvc)
+    {
+      activation = 0.5 * (1.0 - std::cos(M_PI * tCycle / Tvc));
+    }
+    else if (tCycle <= Tvc + Tvr)
+    {
+      activation = 0.5 * (1.0 + std::cos(M_PI * (tCycle - Tvc) / Tvr));
+    }
+    const double sqrtMin = std::sqrt(param(ramMin_));
+    const double sqrtMax = std::sqrt(param(ramMax_));
+    const double sqrtRam = sqrtMin + (sqrtMax - sqrtMin) * activation;
+    return sqrtRam * sqrtRam;
+  }
+
+  double period_;
+  bool variableResistance_;
+  int ra_, rv_, ca_, cim_, pim_, pv_;
+  int ram_ = -1, ramMin_ = -1, ramMax_ = -1, contraction_ = -1, relaxation_ = -1;
+  double initialCimPressure_ = 0.0;
+  double initialPim_ = 0.0;
+};
+
+/// @brief ValveTanh: resistance varying smoothly between Rmin (open) and Rmax (closed),
+///   P_in − P_out − ½(Rmax+Rmin)·Q − ½(Rmax−Rmin)·Q·tanh(k(P_out−P_in)) = 0,  Q_in = Q_out,
+/// with an internal valve status ½(1 + tanh(k(P_out−P_in))).
+class ValveTanh : public Block
+{
+public:
+  ValveTanh(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , rMax_(addParameter(p["Rmax"], period))
+    , rMin_(addParameter(p["Rmin"], period))
+    , steepness_(addParameter(p["Steepness"], period))
+  {
+  }
+
+  int numberOfEquations() const override { return 3; }
+  std::vector<std::string> internalVariableNames() const override { return { "valve_status" }; }
+  bool hasSolutionTerms() const override { return true; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[0], var_[P_OUT]) = -1.0;
+    s.F(eq_[0], var_[Q_IN]) = -0.5 * (param(rMax_) + param(rMin_));
+    s.F(eq_[1], var_[Q_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_OUT]) = -1.0;
+    s.F(eq_[2], var_[4]) = 1.0;
+  }
+
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    const double pIn = y[var_[P_IN]];
+    const double pOut = y[var_[P_OUT]];
+    const double q = y[var_[Q_IN]];
+    const double dR = param(rMax_) - param(rMin_);
+    const double k = param(steepness_);
+    const double closing = std::tanh(k * (pOut - pIn));
+    const double closingSlope = k * (1.0 - closing * closing);
+    s.C(eq_[0]) = -0.5 * q * dR * closing;
+    s.C(eq_[2]) = -0.5 * (1.0 + closing);
+    s.dCdy(eq_[0], var_[P_IN]) = 0.5 * q * dR * closingSlope;
+    s.dCdy(eq_[0], var_[Q_IN]) = -0.5 * dR * closing;
+    s.dCdy(eq_[0], var_[P_OUT]) = -0.5 * q * dR * closingSlope;
+    s.dCdy(eq_[2], var_[P_IN]) = 0.5 * closingSlope;
+    s.dCdy(eq_[2], var_[P_OUT]) = -0.5 * closingSlope;
+  }
+
+private:
+  int rMax_, rMin_, steepness_;
+};
+
+/// @brief PiecewiseValve: resistance Rmin when P_in > P_out, Rmax otherwise; Q_in = Q_out.
+class PiecewiseValve : public Block
+{
+public:
+  PiecewiseValve(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , rMax_(addParameter(p["Rmax"], period))
+    , rMin_(addParameter(p["Rmin"], period))
+  {
+  }
+
+  int numberOfEquations() const override { return 2; }
+  bool hasSolutionTerms() const override { return true; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[0], var_[P_OUT]) = -1.0;
+    s.F(eq_[1], var_[Q_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_OUT]) = -1.0;
+  }
+
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    const bool open = y[var_[P_OUT]] < y[var_[P_IN]];
+    s.F(eq_[0], var_[Q_IN]) = -(open ? param(rMin_) : param(rMax_));
+  }
+
+private:
+  int rMax_, rMin_;
+};
+
+/// @brief Chamber activation in [0, 1] over the cardiac cycle (svZeroDSolver's functions).
+class Activation
+{
+public:
+  Activation(const ActivationFunction& input, double period, const std::string& chamber)
+    : type_(input.type)
+    , period_(period)
+  {
+    std::vector<std::string> names;
+    if (type_ == "half_cosine")
+    {
+      names = { "t_active", "t_twitch" };
+    }
+    else if (type_ == "piecewise_cosine")
+    {
+      names = { "contract_start", "relax_start", "contract_duration", "relax_duration" };
+    }
+    else if (type_ == "two_hill")
+    {
+      names = { "t_shift", "tau_1", "tau_2", "m1", "m2" };
+    }
+    else
+    {
+      throw InputError("Unknown activation_function type '" + type_ + "' for chamber '" +
+        chamber + "' (half_cosine, piecewise_cosine or two_hill)");
+    }
+    for (const auto& [key, value] : input.parameters)
+    {
+      if (std::find(names.begin(), names.end(), key) == names.end())
+      {
+        throw InputError("Unknown parameter '" + key + "' in " + type_ +
+          " activation_function of chamber '" + chamber + "'");
+      }
+    }
+    for (const auto& name : names)
+    {
+      auto it = input.parameters.find(name);
+      if (it == input.parameters.end())
+      {
+        throw InputError("Missing parameter '" + name + "' in " + type_ +
+          " activation_function of chamber '" + chamber + "'");
+      }
+      values_.push_back(it->second);
+    }
+    if (type_ == "two_hill")
+    {
+      normalizeTwoHill(chamber);
+    }
+  }
+
+  double operator()(double time) const
+  {
+    if (type_ == "half_cosine")
+    {
+      const double tActive = values_[0];
+      const double tTwitch = values_[1];
+      const double tCycle = std::fmod(time, period_);
+      const double tContract = tCycle >= tActive ? tCycle - tActive : 0.0;
+      return tContract <= tTwitch ? 0.5 - 0.5 * std::cos(2.0 * M_PI * tContract / tTwitch) : 0.0;
+    }
+    if (type_ == "piecewise_cosine")
+    {
+      const double contract = std::fmod(time - values_[0], period_);
+      if (0.0 <= contract && contract < values_[2])
+      {
+        return 0.5 * (1.0 - std::cos(M_PI * contract / values_[2]));
+      }
+      const double relax = std::fmod(time - values_[1], period_);
+      if (0.0 <= relax && relax < values_[3])
+      {
+        return 0.5 * (1.0 + std::cos(M_PI * relax / values_[3]));
+      }
+      return 0.0;
+    }
+    double shifted = std::fmod(std::fmod(time, period_) - values_[0], period_);
+    shifted = shifted >= 0.0 ? shifted : shifted + period_;
+    return twoHillNormalization_ * twoHill(shifted);
+  }
+
+private:
+  double twoHill(double t) const
+  {
+    const double g1 = std::pow(t / values_[1], values_[3]);
+    const double g2 = std::pow(t / values_[2], values_[4]);
+    return (g1 / (1.0 + g1)) * (1.0 / (1.0 + g2));
+  }
+
+  void normalizeTwoHill(const std::string& chamber)
+  {
+    // Scan the cycle at svZeroDSolver's resolution so the peak matches its normalization.
+    double peak = 0.0;
+    for (double t = 0.0; t < period_; t += 1e-5)
+    {
+      peak = std::max(peak, twoHill(t));
+    }
+    if (!(peak > 0.0) || !std::isfinite(peak))
+    {
+      throw InputError("two_hill activation_function of chamber '" + chamber +
+        "' has no positive peak; check tau_1, tau_2, m1, m2");
+    }
+    twoHillNormalization_ = 1.0 / peak;
+  }
+
+  std::string type_;
+  double period_;
+  std::vector<double> values_;
+  double twoHillNormalization_ = 1.0;
+};
+
+// Variables of a chamber: inlet/outlet nodes and the internal volume.
+constexpr int CHAMBER_VOLUME = 4;
+
+/// @brief ChamberElastanceInductor: time-varying elastance E(t) and rest volume, an outlet
+/// inductance, internal volume Vc:  P_in = E(t)·(Vc − Vrest(t)),
+/// P_in − P_out − L·dQ_out/dt = 0,  Q_in − Q_out − dVc/dt = 0.
+class ChamberElastanceInductor : public Block
+{
+public:
+  ChamberElastanceInductor(
+    const std::string& name, const ParameterReader& p, double period, Activation activation)
+    : Block(name)
+    , emax_(addParameter(p["Emax"], period))
+    , emin_(addParameter(p["Emin"], period))
+    , vrd_(addParameter(p["Vrd"], period))
+    , vrs_(addParameter(p["Vrs"], period))
+    , inductance_(addParameter(p["Impedance"], period))
+    , activation_(std::move(activation))
+  {
+  }
+
+  int numberOfEquations() const override { return 3; }
+  std::vector<std::string> internalVariableNames() const override { return { "Vc" }; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[P_OUT]) = -1.0;
+    s.E(eq_[1], var_[Q_OUT]) = -param(inductance_);
+    s.F(eq_[2], var_[Q_IN]) = 1.0;
+    s.F(eq_[2], var_[Q_OUT]) = -1.0;
+    s.E(eq_[2], var_[CHAMBER_VOLUME]) = -1.0;
+  }
+
+  void assembleTime(SparseSystem& s, double time) override
+  {
+    const double a = activation_(time);
+    const double restVolume = (1.0 - a) * (param(vrd_) - param(vrs_)) + param(vrs_);
+    const double elastance = (param(emax_) - param(emin_)) * a + param(emin_);
+    s.F(eq_[0], var_[CHAMBER_VOLUME]) = -elastance;
+    s.C(eq_[0]) = elastance * restVolume;
+  }
+
+private:
+  int emax_, emin_, vrd_, vrs_, inductance_;
+  Activation activation_;
+};
+
+/// @brief LinearElastanceChamber: E(t) = Epass + Emax·φ(t), P_in = E(t)·(Vc − Vrest),
+/// P_in = P_out, Q_in − Q_out − dVc/dt = 0.
+class LinearElastanceChamber : public Block
+{
+public:
+  LinearElastanceChamber(
+    const std::string& name, const ParameterReader& p, double period, Activation activation)
+    : Block(name)
+    , emax_(addParameter(p["Emax"], period))
+    , epass_(addParameter(p["Epass"], period))
+    , vrest_(addParameter(p["Vrest"], period))
+    , activation_(std::move(activation))
+  {
+  }
+
+  int numberOfEquations() const override { return 3; }
+  std::vector<std::string> internalVariableNames() const override { return { "Vc" }; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[P_OUT]) = -1.0;
+    s.F(eq_[2], var_[Q_IN]) = 1.0;
+    s.F(eq_[2], var_[Q_OUT]) = -1.0;
+    s.E(eq_[2], var_[CHAMBER_VOLUME]) = -1.0;
+  }
+
+  void assembleTime(SparseSystem& s, double time) override
+  {
+    const double elastance = param(epass_) + param(emax_) * activation_(time);
+    s.F(eq_[0], var_[CHAMBER_VOLUME]) = -elastance;
+    s.C(eq_[0]) = elastance * param(vrest_);
+  }
+
+private:
+  int emax_, epass_, vrest_;
+  Activation activation_;
+};
+
+} // namespace
+
+std::unique_ptr<Block> createBlock(const std::string& type, const std::string& name,
+  const ParameterMap& parameters, const std::optional<ActivationFunction>& activation,
+  double cardiacPeriod)
+{
+  if (!findBlockType(type))
+  {
+    throw InputError("Unknown block type '" + type + "' for block '" + name + "'");
+  }
+  const ParameterReader p(type, parameters);
+  const double T = cardiacPeriod;
+  auto chamberActivation = [&]() {
+    if (!activation)
+    {
+      throw InputError("Missing activation_function for chamber '" + name + "'");
+    }
+    return Activation(*activation, T, name);
+  };
+  if (type == "BloodVessel")
+    return std::make_unique<BloodVessel>(name, p, T);
+  if (type == "BloodVesselCRL")
+    return std::make_unique<BloodVesselCRL>(name, p, T);
+  if (type == "NORMAL_JUNCTION")
+    return std::make_unique<NormalJunction>(name);
+  if (type == "BloodVesselJunction")
+    return std::make_unique<BloodVesselJunction>(name, p);
+  if (type == "resistive_junction")
+    return std::make_unique<ResistiveJunction>(name, p);
+  if (type == "FLOW")
+    return std::make_unique<FlowBC>(name, p, T);
+  if (type == "PRESSURE")
+    return std::make_unique<PressureBC>(name, p, T);
+  if (type == "RESISTANCE")
+    return std::make_unique<ResistanceBC>(name, p, T);
+  if (type == "RCR")
+    return std::make_unique<WindkesselBC>(name, p, T);
+  if (type == "CORONARY")
+    return std::make_unique<OpenLoopCoronaryBC>(name, p, T, false);
+  if (type == "CORONARY_VAR_RES")
+    return std::make_unique<OpenLoopCoronaryBC>(name, p, T, true);
+  if (type == "ValveTanh")
+    return std::make_unique<ValveTanh>(name, p, T);
+  if (type == "PiecewiseValve")
+    return std::make_unique<PiecewiseValve>(name, p, T);
+  if (type == "ChamberElastanceInductor")
+    return std::make_unique<ChamberElastanceInductor>(name, p, T, chamberActivation());
+  if (type == "LinearElastanceChamber")
+    return std::make_unique<LinearElastanceChamber>(name, p, T, chamberActivation());
+  throw InputError("Block type '" + type + "' is catalogued but has no implementation");
+}
+
+} // namespace vesselmorph::zerod
