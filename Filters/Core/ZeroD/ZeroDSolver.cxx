@@ -260,20 +260,18 @@ State initialState(const Model& model, const Network& net)
       state.y[i] = *ic.flowAll;
     }
   }
-  auto assign = [&](const std::map<std::string, double>& values, Eigen::VectorXd& target,
-                  const char* section) {
+  // Names matching no variable are ignored, as svZeroDSolver does (its own inputs carry some).
+  auto assign = [&](const std::map<std::string, double>& values, Eigen::VectorXd& target) {
     for (const auto& [name, value] : values)
     {
-      auto it = index.find(name);
-      if (it == index.end())
+      if (auto it = index.find(name); it != index.end())
       {
-        throw InputError(std::string(section) + " names unknown variable '" + name + "'");
+        target[it->second] = value;
       }
-      target[it->second] = value;
     }
   };
-  assign(ic.y, state.y, "initial_condition");
-  assign(ic.ydot, state.ydot, "initial_condition_d");
+  assign(ic.y, state.y);
+  assign(ic.ydot, state.ydot);
   return state;
 }
 
