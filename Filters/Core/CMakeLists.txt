@@ -1,0 +1,15 @@
+# VesselMorphCore: the vessel model and morph mathematics, plain C++17 + Eigen, no VTK.
+add_library(VesselMorphCore STATIC
+  KdTree.cxx
+  VesselTree.cxx
+  SurfaceBinding.cxx
+  IdealizedVessel.cxx
+  MeshTopology.cxx)
+target_include_directories(VesselMorphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)
+target_compile_options(VesselMorphCore PRIVATE -Wall -Wextra)
+
+# 0D hemodynamics: svZeroDSolver-compatible solver and model builder.
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ZeroD/CMakeLists.txt")
+  add_subdirectory(ZeroD)
+endif ()

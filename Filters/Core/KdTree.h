@@ -1,0 +1,49 @@
+#ifndef vesselmorph_KdTree_h
+#define vesselmorph_KdTree_h
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+namespace vesselmorph
+{
+using Vec3 = Eigen::Vector3d;
+
+/**
+ * @class KdTree
+ * @brief Static 3D k-d tree over a point set, for k-nearest-neighbour queries.
+ *
+ * Built once (O(n log n)); queries are read-only and safe from many threads.
+ */
+class KdTree
+{
+public:
+  KdTree() = default;
+  explicit KdTree(std::vector<Vec3> points);
+
+  /** Indices of the (up to) k points nearest to q, nearest first. */
+  std::vector<int> nearest(const Vec3& q, int k) const;
+  /** Index of the point nearest to q, or -1 when the tree is empty. */
+  int nearest(const Vec3& q) const;
+
+  const std::vector<Vec3>& points() const { return Points; }
+  bool empty() const { return Points.empty(); }
+
+private:
+  struct Node
+  {
+    int point = -1; // index into Points
+    int axis = 0;
+    int left = -1, right = -1;
+  };
+  int build(std::vector<int>& ids, int begin, int end, int depth);
+
+  std::vector<Vec3> Points;
+  std::vector<Node> Nodes;
+  int Root = -1;
+};
+}
+
+#endif

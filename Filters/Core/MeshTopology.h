@@ -1,0 +1,34 @@
+#ifndef vesselmorph_MeshTopology_h
+#define vesselmorph_MeshTopology_h
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace vesselmorph
+{
+using Triangle = std::array<std::int64_t, 3>;
+
+/** @brief Edge counts of a triangle mesh: a closed 2-manifold has neither kind. */
+struct EdgeReport
+{
+  std::int64_t boundaryEdges = 0;    // used by one triangle
+  std::int64_t nonManifoldEdges = 0; // used by three or more
+  std::int64_t inconsistentEdges = 0; // shared by two triangles that traverse it the same way
+};
+
+EdgeReport edgeReport(const std::vector<Triangle>& triangles);
+
+/**
+ * Closed loops of boundary edges, each ordered as its triangles traverse it (so a
+ * cap closing the loop with consistent orientation uses the reverse order).
+ */
+std::vector<std::vector<std::int64_t>> boundaryLoops(const std::vector<Triangle>& triangles);
+
+/** Signed volume enclosed by a closed triangle mesh (positive for outward orientation). */
+double signedVolume(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& triangles);
+}
+
+#endif

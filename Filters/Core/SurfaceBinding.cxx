@@ -1,0 +1,295 @@
+#include "SurfaceBinding.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <string>
+
+namespace vesselmorph
+{
+namespace
+{
+struct PlaneFit
+{
+  Vec3 center = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  double maxResidual = 0.0;
+  double extent = 0.0;
+};
+
+PlaneFit fitPlane(const SurfaceMesh& mesh, const std::vector<int>& triangles)
+{
+  std::vector<std::int64_t> ids;
+  for (int t : triangles)
+  {
+    ids.insert(ids.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  PlaneFit fit;
+  for (auto id : ids)
+  {
+    fit.center += mesh.points[id];
+  }
+  fit.center /= static_cast<double>(ids.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (auto id : ids)
+  {
+    const Vec3 d = mesh.points[id] - fit.center;
+    covariance += d * d.transpose();
+    fit.extent = std::max(fit.extent, d.norm());
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  fit.normal = eigen.eigenvectors().col(0);
+  for (auto id : ids)
+  {
+    fit.maxResidual = std::max(fit.maxResidual, std::abs((mesh.points[id] - fit.center).dot(fit.normal)));
+  }
+  return fit;
+}
+
+Vec3 triangleNormal(const SurfaceMesh& mesh, int t)
+{
+  const auto& tri = mesh.triangles[t];
+  const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+  const double len = n.norm();
+  return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+/** The tree end with its outward tangent: the inlet's points upstream, the others downstream. */
+struct End
+{
+  int node;
+  Vec3 position;
+  Vec3 outward;
+  double radius;
+};
+
+std::vector<End> treeEnds(const VesselTree& tree)
+{
+  std::vector<End> ends;
+  for (size_t n = 0; n < tree.nodes().size(); ++n)
+  {
+    const auto& node = tree.nodes()[n];
+    if (!node.isEnd())
+    {
+      continue;
+    }
+    const int b = node.branches.front();
+    const auto& branch = tree.branches()[b];
+    const bool atStart = branch.startNode == static_cast<int>(n);
+    const double s = atStart ? 0.0 : branch.length();
+    const Vec3 t = tree.tangent(b, s);
+    ends.push_back({ static_cast<int>(n), node.position, atStart ? Vec3(-t) : t, tree.radius(b, s) });
+  }
+  return ends;
+}
+
+const End* nearestEnd(const std::vector<End>& ends, const Vec3& p)
+{
+  const End* best = nullptr;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (const auto& end : ends)
+  {
+    const double d = (end.position - p).norm() / (std::isfinite(end.radius) ? end.radius : 1.0);
+    if (d < bestDistance)
+    {
+      bestDistance = d;
+      best = &end;
+    }
+  }
+  return best;
+}
+
+bool isPlanar(const PlaneFit& fit) { return fit.maxResidual <= 1e-3 * fit.extent + 1e-9; }
+}
+
+std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
+{
+  const auto ends = treeEnds(tree);
+  std::vector<Cap> caps;
+  if (!mesh.faceIds.empty())
+  {
+    std::map<int, std::vector<int>> faces;
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    {
+      faces[mesh.faceIds[t]].push_back(static_cast<int>(t));
+    }
+    for (auto& [faceId, triangles] : faces)
+    {
+      const PlaneFit fit = fitPlane(mesh, triangles);
+      const End* end = nearestEnd(ends, fit.center);
+      if (!end || !isPlanar(fit) || std::abs(fit.normal.dot(end->outward)) < 0.7)
+      {
+        continue;
+      }
+      Cap cap;
+      cap.node = end->node;
+      cap.faceId = faceId;
+      cap.center = fit.center;
+      cap.normal = fit.normal.dot(end->outward) > 0 ? fit.normal : Vec3(-fit.normal);
+      cap.triangles = std::move(triangles);
+      caps.push_back(std::move(cap));
+    }
+    return caps;
+  }
+  // No face ids: grow the region of triangles facing along each end's tangent, near its axis.
+  std::vector<std::vector<int>> pointTriangles(mesh.points.size());
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    for (auto id : mesh.triangles[t])
+    {
+      pointTriangles[id].push_back(static_cast<int>(t));
+    }
+  }
+  for (const auto& end : ends)
+  {
+    std::vector<char> candidate(mesh.triangles.size(), 0);
+    int seed = -1;
+    double seedAxial = std::numeric_limits<double>::infinity();
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    {
+      const auto& tri = mesh.triangles[t];
+      const Vec3 c = (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0;
+      const Vec3 d = c - end.position;
+      const double axial = d.dot(end.outward);
+      const double radial = (d - axial * end.outward).norm();
+      if (std::abs(triangleNormal(mesh, static_cast<int>(t)).dot(end.outward)) > 0.95 &&
+        radial < 1.5 * end.radius && std::abs(axial) < 2.0 * end.radius)
+      {
+        candidate[t] = 1;
+        if (radial < seedAxial)
+        {
+          seedAxial = radial;
+          seed = static_cast<int>(t);
+        }
+      }
+    }
+    if (seed < 0)
+    {
+      continue;
+    }
+    std::vector<int> region{ seed }, stack{ seed };
+    candidate[seed] = 2;
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      for (auto id : mesh.triangles[t])
+      {
+        for (int u : pointTriangles[id])
+        {
+          if (candidate[u] == 1)
+          {
+            candidate[u] = 2;
+            region.push_back(u);
+            stack.push_back(u);
+          }
+        }
+      }
+    }
+    const PlaneFit fit = fitPlane(mesh, region);
+    if (region.size() < 3 || !isPlanar(fit))
+    {
+      continue;
+    }
+    Cap cap;
+    cap.node = end.node;
+    cap.center = fit.center;
+    cap.normal = fit.normal.dot(end.outward) > 0 ? fit.normal : Vec3(-fit.normal);
+    cap.triangles = std::move(region);
+    caps.push_back(std::move(cap));
+  }
+  return caps;
+}
+
+SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& mesh)
+{
+  SurfaceBinding binding;
+  binding.Caps = detectCaps(tree, mesh);
+  binding.Vertices.resize(mesh.points.size());
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    const TreeLocation loc = tree.closestPoint(mesh.points[i]);
+    binding.Vertices[i] = { loc.branch, loc.s, loc.point, loc.distance, -1 };
+  }
+  for (size_t c = 0; c < binding.Caps.size(); ++c)
+  {
+    const Cap& cap = binding.Caps[c];
+    const auto& node = tree.nodes()[cap.node];
+    const int b = node.branches.front();
+    const auto& branch = tree.branches()[b];
+    const double s = branch.startNode == cap.node ? 0.0 : branch.length();
+    for (int t : cap.triangles)
+    {
+      for (auto id : mesh.triangles[t])
+      {
+        auto& v = binding.Vertices[id];
+        v.cap = static_cast<int>(c);
+        v.branch = b;
+        v.s = s;
+        v.projection = node.position;
+        v.distance = (mesh.points[id] - node.position).norm();
+      }
+    }
+  }
+  return binding;
+}
+
+std::vector<std::vector<double>> SurfaceBinding::measureRadius(const VesselTree& tree) const
+{
+  const auto& branches = tree.branches();
+  std::vector<std::vector<std::vector<double>>> samples(branches.size());
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    samples[b].resize(branches[b].points.size());
+  }
+  for (const auto& v : Vertices)
+  {
+    if (v.cap >= 0 || v.branch < 0)
+    {
+      continue;
+    }
+    const auto& arc = branches[v.branch].arc;
+    const auto it = std::lower_bound(arc.begin(), arc.end(), v.s);
+    size_t i = std::min<size_t>(it - arc.begin(), arc.size() - 1);
+    if (i > 0 && v.s - arc[i - 1] < arc[i] - v.s)
+    {
+      --i;
+    }
+    samples[v.branch][i].push_back(v.distance);
+  }
+  std::vector<std::vector<double>> radius(branches.size());
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    // Pool neighbouring points so that sparse meshes still give a value at every point.
+    const auto& pts = samples[b];
+    radius[b].assign(pts.size(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < pts.size(); ++i)
+    {
+      std::vector<double> pool;
+      for (size_t w = 0; pool.size() < 8 && w < pts.size(); ++w)
+      {
+        if (i >= w)
+        {
+          pool.insert(pool.end(), pts[i - w].begin(), pts[i - w].end());
+        }
+        if (w > 0 && i + w < pts.size())
+        {
+          pool.insert(pool.end(), pts[i + w].begin(), pts[i + w].end());
+        }
+      }
+      if (!pool.empty())
+      {
+        std::nth_element(pool.begin(), pool.begin() + pool.size() / 2, pool.end());
+        radius[b][i] = pool[pool.size() / 2];
+      }
+    }
+  }
+  return radius;
+}
+}

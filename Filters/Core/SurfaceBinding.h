@@ -1,0 +1,71 @@
+#ifndef vesselmorph_SurfaceBinding_h
+#define vesselmorph_SurfaceBinding_h
+
+#include "VesselTree.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace vesselmorph
+{
+/** @brief A triangulated surface as plain arrays; face ids per triangle are optional. */
+struct SurfaceMesh
+{
+  std::vector<Vec3> points;
+  std::vector<std::array<std::int64_t, 3>> triangles;
+  std::vector<int> faceIds; // ModelFaceID / CellEntityIds per triangle, or empty
+};
+
+/** @brief A planar cap closing the vessel at one end of the tree. */
+struct Cap
+{
+  int node = -1;   // tree end it closes
+  int faceId = -1; // its face id, -1 when detected geometrically
+  Vec3 center = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ(); // pointing out of the vessel
+  std::vector<int> triangles;
+};
+
+/** @brief Where one surface vertex sits relative to the tree. */
+struct VertexBinding
+{
+  int branch = -1;
+  double s = 0.0;
+  Vec3 projection = Vec3::Zero();
+  double distance = 0.0;
+  int cap = -1; // index into SurfaceBinding::caps(), -1 for wall vertices
+};
+
+/**
+ * @class SurfaceBinding
+ * @brief Binds every surface vertex to its place on the vessel tree and finds the caps.
+ *
+ * Wall vertices go to the branch location with the smallest distance relative to the
+ * local radius, which keeps vertices of a thin daughter vessel off a thick parent near a
+ * junction. Cap vertices (rim included) go to the end their cap closes.
+ */
+class SurfaceBinding
+{
+public:
+  static SurfaceBinding bind(const VesselTree& tree, const SurfaceMesh& mesh);
+
+  const std::vector<VertexBinding>& vertices() const { return Vertices; }
+  const std::vector<Cap>& caps() const { return Caps; }
+
+  /**
+   * Lumen radius measured from the surface at every point of every branch: the median
+   * distance of the wall vertices bound within half a point spacing (NaN where none).
+   */
+  std::vector<std::vector<double>> measureRadius(const VesselTree& tree) const;
+
+private:
+  std::vector<VertexBinding> Vertices;
+  std::vector<Cap> Caps;
+};
+
+/** Finds the planar caps: faces with face ids, or planar regions facing along an end's tangent. */
+std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh);
+}
+
+#endif

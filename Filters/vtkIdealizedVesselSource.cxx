@@ -1,0 +1,285 @@
+#include "vtkIdealizedVesselSource.h"
+
+#include "IdealizedVessel.h"
+#include "MeshTopology.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
+#include "vtkClipPolyData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkIdealizedVesselSource);
+
+namespace
+{
+using vesselmorph::SurfaceMesh;
+using vesselmorph::Vec3;
+
+/**
+ * The bifurcation's surface: zero level set of the lumen's signed distance (flying edges),
+ * cut flat at the three end planes, each opening closed by a planar fan cap.
+ */
+SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
+{
+  const auto ends = vesselmorph::bifurcationEnds(p);
+  const double daughterRadius = p.radius * p.daughterRadiusRatio;
+  const double h = 2.0 * 3.14159265358979323846 * daughterRadius / p.resolution;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const auto& end : ends)
+  {
+    lo = lo.cwiseMin(end.point);
+    hi = hi.cwiseMax(end.point);
+  }
+  lo -= Vec3::Constant(2.0 * p.radius);
+  hi += Vec3::Constant(2.0 * p.radius);
+  int dims[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    dims[k] = static_cast<int>(std::ceil((hi[k] - lo[k]) / h)) + 1;
+  }
+  vtkNew<vtkImageData> grid;
+  grid->SetDimensions(dims);
+  grid->SetOrigin(lo.data());
+  grid->SetSpacing(h, h, h);
+  vtkNew<vtkDoubleArray> distance;
+  distance->SetName("Distance");
+  distance->SetNumberOfTuples(grid->GetNumberOfPoints());
+  vtkSMPTools::For(0, grid->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+    double x[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      grid->GetPoint(i, x);
+      distance->SetValue(i, vesselmorph::bifurcationDistance(p, Vec3(x[0], x[1], x[2])));
+    }
+  });
+  grid->GetPointData()->SetScalars(distance);
+
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(grid);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> surface = contour->GetOutput();
+  for (const auto& end : ends)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(end.point.data());
+    plane->SetNormal(end.normal.data());
+    vtkNew<vtkClipPolyData> clip;
+    clip->SetInputData(surface);
+    clip->SetClipFunction(plane);
+    clip->InsideOutOn();
+    clip->Update();
+    surface = clip->GetOutput();
+  }
+  // Merge the slivers that cutting leaves next to the end planes.
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(surface);
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(0.1 * h);
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertLinesToPointsOff();
+  clean->Update();
+  surface = clean->GetOutput();
+
+  SurfaceMesh mesh;
+  mesh.points.resize(surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    surface->GetPoint(i, mesh.points[i].data());
+  }
+  surface->GetPolys()->InitTraversal();
+  vtkNew<vtkIdList> ids;
+  while (surface->GetPolys()->GetNextCell(ids))
+  {
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      mesh.triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
+    }
+  }
+  mesh.faceIds.assign(mesh.triangles.size(), 1);
+  for (const auto& loop : vesselmorph::boundaryLoops(mesh.triangles))
+  {
+    Vec3 centre = Vec3::Zero();
+    for (auto id : loop)
+    {
+      centre += mesh.points[id];
+    }
+    centre /= static_cast<double>(loop.size());
+    int face = 0;
+    double nearest = 1e300;
+    for (size_t e = 0; e < ends.size(); ++e)
+    {
+      const double d = (centre - ends[e].point).norm();
+      if (d < nearest)
+      {
+        nearest = d;
+        face = static_cast<int>(e);
+      }
+    }
+    // Snap the loop onto its plane exactly so that the cap is planar.
+    for (auto id : loop)
+    {
+      mesh.points[id] -= (mesh.points[id] - ends[face].point).dot(ends[face].normal) * ends[face].normal;
+    }
+    centre -= (centre - ends[face].point).dot(ends[face].normal) * ends[face].normal;
+    const auto c = static_cast<std::int64_t>(mesh.points.size());
+    mesh.points.push_back(centre);
+    for (size_t k = 0; k < loop.size(); ++k)
+    {
+      mesh.triangles.push_back({ loop[(k + 1) % loop.size()], loop[k], c });
+      mesh.faceIds.push_back(2 + face);
+    }
+  }
+  if (vesselmorph::signedVolume(mesh.points, mesh.triangles) < 0)
+  {
+    for (auto& tri : mesh.triangles)
+    {
+      std::swap(tri[1], tri[2]);
+    }
+  }
+  return mesh;
+}
+
+void fillSurface(const SurfaceMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()), 3 * mesh.triangles.size());
+  vtkNew<vtkIntArray> faceIds;
+  faceIds->SetName("ModelFaceID");
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    const vtkIdType tri[3] = { mesh.triangles[t][0], mesh.triangles[t][1], mesh.triangles[t][2] };
+    polys->InsertNextCell(3, tri);
+    faceIds->InsertNextValue(mesh.faceIds[t]);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetCellData()->AddArray(faceIds);
+}
+
+void fillCenterline(const vesselmorph::IdealizedCenterline& c, vtkPolyData* output)
+{
+  const auto n = static_cast<vtkIdType>(c.points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto intArray = [n](const char* name, int components) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    a->SetNumberOfTuples(n);
+    return vtkSmartPointer<vtkIntArray>(a);
+  };
+  auto doubleArray = [n](const char* name) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    return vtkSmartPointer<vtkDoubleArray>(a);
+  };
+  auto branch = intArray("BranchId", 1), bifurcation = intArray("BifurcationId", 1);
+  auto paths = intArray("CenterlineId", 2), node = intArray("GlobalNodeId", 1);
+  auto path = doubleArray("Path"), radius = doubleArray("MaximumInscribedSphereRadius");
+  auto area = doubleArray("CenterlineSectionArea");
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, c.points[i].data());
+    branch->SetValue(i, c.branchId[i]);
+    bifurcation->SetValue(i, c.bifurcationId[i]);
+    paths->SetTypedComponent(i, 0, c.centerlineId[i][0]);
+    paths->SetTypedComponent(i, 1, c.centerlineId[i][1]);
+    node->SetValue(i, static_cast<int>(i));
+    path->SetValue(i, c.path[i]);
+    radius->SetValue(i, c.radius[i]);
+    area->SetValue(i, 3.14159265358979323846 * c.radius[i] * c.radius[i]);
+  }
+  vtkNew<vtkCellArray> lines;
+  for (const auto& line : c.lines)
+  {
+    const vtkIdType ids[2] = { line[0], line[1] };
+    lines->InsertNextCell(2, ids);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ branch, bifurcation, paths, node, path, radius, area })
+  {
+    output->GetPointData()->AddArray(a);
+  }
+}
+}
+
+vtkIdealizedVesselSource::vtkIdealizedVesselSource()
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkIdealizedVesselSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* centerline = vtkPolyData::GetData(outputVector, 1);
+  vesselmorph::VesselParameters p;
+  p.shape = static_cast<vesselmorph::VesselShape>(this->Shape);
+  p.radius = this->Radius;
+  p.length = this->Length;
+  p.bendAngle = this->BendAngle;
+  p.daughterLength = this->DaughterLength;
+  p.bifurcationAngle = this->BifurcationAngle;
+  p.daughterRadiusRatio = this->DaughterRadiusRatio;
+  p.resolution = this->Resolution;
+  try
+  {
+    const auto c = vesselmorph::idealizedCenterline(p);
+    this->UpdateProgress(0.2);
+    const SurfaceMesh mesh = p.shape == vesselmorph::VesselShape::Bifurcation
+      ? bifurcationSurface(p)
+      : vesselmorph::sweptTube(c, p.resolution);
+    fillSurface(mesh, surface);
+    fillCenterline(c, centerline);
+  }
+  catch (const vesselmorph::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
+
+void vtkIdealizedVesselSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Shape: " << this->Shape << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "Length: " << this->Length << "\n";
+  os << indent << "BendAngle: " << this->BendAngle << "\n";
+  os << indent << "DaughterLength: " << this->DaughterLength << "\n";
+  os << indent << "BifurcationAngle: " << this->BifurcationAngle << "\n";
+  os << indent << "DaughterRadiusRatio: " << this->DaughterRadiusRatio << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+}

@@ -1,0 +1,143 @@
+#include "vtkVesselMorphConversion.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+
+namespace vesselmorph
+{
+vtkDataArray* findRadiusArray(vtkDataSet* centerlines, const char* preferred)
+{
+  vtkPointData* pd = centerlines->GetPointData();
+  if (preferred && *preferred && pd->GetArray(preferred))
+  {
+    return pd->GetArray(preferred);
+  }
+  for (const char* name : { "MaximumInscribedSphereRadius", "Radius" })
+  {
+    if (vtkDataArray* array = pd->GetArray(name))
+    {
+      return array;
+    }
+  }
+  return nullptr;
+}
+
+CenterlineInput toCenterlineInput(vtkDataSet* centerlines, vtkDataArray* radius)
+{
+  CenterlineInput input;
+  if (!centerlines || centerlines->GetNumberOfPoints() == 0)
+  {
+    throw InputError("the centerlines are empty");
+  }
+  const vtkIdType n = centerlines->GetNumberOfPoints();
+  input.points.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    centerlines->GetPoint(i, input.points[i].data());
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < centerlines->GetNumberOfCells(); ++c)
+  {
+    const int type = centerlines->GetCellType(c);
+    if (type != VTK_LINE && type != VTK_POLY_LINE)
+    {
+      continue;
+    }
+    centerlines->GetCellPoints(c, ids);
+    std::vector<std::int64_t> line(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+    if (line.size() >= 2)
+    {
+      input.lines.push_back(std::move(line));
+    }
+  }
+  if (input.lines.empty())
+  {
+    throw InputError("the centerlines have no line or polyline cells");
+  }
+  if (radius)
+  {
+    if (radius->GetNumberOfTuples() != n || radius->GetNumberOfComponents() != 1)
+    {
+      throw InputError(std::string("centerline radius array '") + (radius->GetName() ? radius->GetName() : "") +
+        "' must have one component per point");
+    }
+    input.radius.resize(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      input.radius[i] = radius->GetComponent(i, 0);
+    }
+  }
+  return input;
+}
+
+SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
+{
+  if (!surface || surface->GetNumberOfPoints() == 0 || surface->GetNumberOfPolys() == 0)
+  {
+    throw InputError("the surface is empty (no points or no polygons)");
+  }
+  if (surface->GetNumberOfVerts() + surface->GetNumberOfLines() + surface->GetNumberOfStrips() > 0)
+  {
+    throw InputError("the surface has vertex, line or strip cells: only polygons are supported "
+                     "(apply Extract Surface and Triangulate first)");
+  }
+  SurfaceMesh mesh;
+  const vtkIdType n = surface->GetNumberOfPoints();
+  mesh.points.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    surface->GetPoint(i, mesh.points[i].data());
+    if (!mesh.points[i].allFinite())
+    {
+      throw InputError("surface point " + std::to_string(i) + " is not finite (NaN or Inf)");
+    }
+  }
+  if (!faceIds)
+  {
+    vtkCellData* cd = surface->GetCellData();
+    faceIds = cd->GetArray("ModelFaceID") ? cd->GetArray("ModelFaceID") : cd->GetArray("CellEntityIds");
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, ids);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      mesh.triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
+      if (faceIds)
+      {
+        mesh.faceIds.push_back(static_cast<int>(faceIds->GetComponent(c, 0)));
+      }
+    }
+  }
+  return mesh;
+}
+
+VesselTree buildVesselTree(vtkDataSet* centerlines, vtkDataArray* radius, const SurfaceMesh* surface,
+  const TreeOptions& options)
+{
+  VesselTree tree = VesselTree::fromCenterlines(toCenterlineInput(centerlines, radius), options);
+  if (!tree.hasRadius() && surface)
+  {
+    const auto measured = SurfaceBinding::bind(tree, *surface).measureRadius(tree);
+    for (size_t b = 0; b < measured.size(); ++b)
+    {
+      tree.setBranchRadius(static_cast<int>(b), measured[b]);
+    }
+    if (!tree.hasRadius())
+    {
+      throw InputError("the centerlines carry no radius and the surface does not surround them");
+    }
+    tree.buildControlPoints(options);
+  }
+  return tree;
+}
+}

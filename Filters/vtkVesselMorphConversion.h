@@ -1,0 +1,43 @@
+/**
+ * @file vtkVesselMorphConversion.h
+ * @brief Moves data between VTK objects and the plain C++ vessel model (module-internal).
+ */
+#ifndef vtkVesselMorphConversion_h
+#define vtkVesselMorphConversion_h
+
+#include "SurfaceBinding.h"
+#include "VesselTree.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkDataSet;
+class vtkPolyData;
+
+namespace vesselmorph
+{
+/**
+ * The radius array of a centerline: `preferred` when given and present, else the first of
+ * MaximumInscribedSphereRadius (SimVascular, VMTK), Radius (3D Slicer), or nullptr.
+ */
+vtkDataArray* findRadiusArray(vtkDataSet* centerlines, const char* preferred);
+
+/** Points, line/polyline cells (of a vtkPolyData or vtkUnstructuredGrid) and radii. Throws InputError. */
+CenterlineInput toCenterlineInput(vtkDataSet* centerlines, vtkDataArray* radius);
+
+/**
+ * The surface's points and polygons, fan-triangulated, with face ids from `faceIds`
+ * (one per input cell) or, when null, from ModelFaceID or CellEntityIds if present.
+ * Throws InputError for empty data, non-finite points, or cells that are not polygons.
+ */
+SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds = nullptr);
+
+/**
+ * The vessel tree of a centerline; when it carries no radius and a surface is given, the
+ * lumen radius is measured from the surface.
+ */
+VesselTree buildVesselTree(vtkDataSet* centerlines, vtkDataArray* radius, const SurfaceMesh* surface,
+  const TreeOptions& options);
+}
+
+#endif

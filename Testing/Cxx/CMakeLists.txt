@@ -1,0 +1,5 @@
+add_executable(TestVesselMorphCore
+  TestVesselTree.cxx
+  TestSurfaceBinding.cxx)
+target_link_libraries(TestVesselMorphCore PRIVATE VesselMorphCore GTest::gtest_main)
+gtest_discover_tests(TestVesselMorphCore TEST_PREFIX "Core.")

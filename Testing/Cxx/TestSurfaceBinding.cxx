@@ -1,0 +1,158 @@
+// Unit tests of the surface binding, cap detection, radius measurement and mesh topology.
+#include "IdealizedVessel.h"
+#include "MeshTopology.h"
+#include "SurfaceBinding.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vesselmorph;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+CenterlineInput fromIdealized(const IdealizedCenterline& c, bool withRadius)
+{
+  CenterlineInput input;
+  input.points = c.points;
+  if (withRadius)
+  {
+    input.radius = c.radius;
+  }
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  return input;
+}
+}
+
+TEST(MeshTopology, SweptTubeIsClosedAndOutward)
+{
+  VesselParameters p;
+  p.shape = VesselShape::Curved;
+  p.radius = 1.0;
+  p.length = 12.0;
+  p.resolution = 24;
+  const auto mesh = sweptTube(idealizedCenterline(p), p.resolution);
+  const auto report = edgeReport(mesh.triangles);
+  EXPECT_EQ(report.boundaryEdges, 0);
+  EXPECT_EQ(report.nonManifoldEdges, 0);
+  EXPECT_EQ(report.inconsistentEdges, 0);
+  // Volume of the inscribed polygonal tube: (m/2) sin(2 pi/m) r^2 L.
+  const double polygon = 0.5 * p.resolution * std::sin(2 * Pi / p.resolution);
+  EXPECT_NEAR(signedVolume(mesh.points, mesh.triangles), polygon * p.length, 0.01 * polygon * p.length);
+  EXPECT_TRUE(boundaryLoops(mesh.triangles).empty());
+}
+
+TEST(MeshTopology, OpenTubeHasTwoBoundaryLoops)
+{
+  VesselParameters p;
+  auto mesh = sweptTube(idealizedCenterline(p), p.resolution);
+  std::vector<Triangle> wall;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    if (mesh.faceIds[t] == 1)
+    {
+      wall.push_back(mesh.triangles[t]);
+    }
+  }
+  const auto loops = boundaryLoops(wall);
+  ASSERT_EQ(loops.size(), 2u);
+  EXPECT_EQ(loops[0].size(), static_cast<size_t>(p.resolution));
+  EXPECT_EQ(edgeReport(wall).boundaryEdges, 2 * p.resolution);
+}
+
+TEST(SurfaceBinding, TubeVerticesBindAtTheirRadius)
+{
+  VesselParameters p;
+  p.radius = 0.8;
+  p.length = 10.0;
+  const auto c = idealizedCenterline(p);
+  const auto mesh = sweptTube(c, p.resolution);
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(c, true));
+  const auto binding = SurfaceBinding::bind(tree, mesh);
+  ASSERT_EQ(binding.caps().size(), 2u);
+  EXPECT_EQ(binding.caps()[0].faceId, 2);
+  EXPECT_EQ(binding.caps()[1].faceId, 3);
+  EXPECT_NEAR(binding.caps()[0].normal.z(), -1.0, 1e-9);
+  EXPECT_NEAR(binding.caps()[1].normal.z(), 1.0, 1e-9);
+  int wall = 0;
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    const auto& v = binding.vertices()[i];
+    if (v.cap < 0)
+    {
+      ++wall;
+      EXPECT_NEAR(v.distance, 0.8, 1e-9);
+      EXPECT_NEAR(v.s, mesh.points[i].z(), 1e-9);
+    }
+  }
+  EXPECT_EQ(wall, static_cast<int>(mesh.points.size()) - 2 * (1 + (p.resolution / 8) * p.resolution));
+}
+
+TEST(SurfaceBinding, CapsFoundWithoutFaceIds)
+{
+  VesselParameters p;
+  p.shape = VesselShape::Curved;
+  p.length = 12.0;
+  const auto c = idealizedCenterline(p);
+  auto mesh = sweptTube(c, p.resolution);
+  mesh.faceIds.clear();
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(c, true));
+  const auto caps = detectCaps(tree, mesh);
+  ASSERT_EQ(caps.size(), 2u);
+  for (const auto& cap : caps)
+  {
+    // Each cap has the ring triangles plus the centre fan: 2 m (rings - 1) + m.
+    EXPECT_EQ(cap.triangles.size(), static_cast<size_t>(2 * p.resolution * (p.resolution / 8 - 1) + p.resolution));
+  }
+}
+
+TEST(SurfaceBinding, RadiusMeasuredFromTheSurface)
+{
+  VesselParameters p;
+  p.radius = 1.3;
+  p.length = 15.0;
+  const auto c = idealizedCenterline(p);
+  const auto mesh = sweptTube(c, p.resolution);
+  auto tree = VesselTree::fromCenterlines(fromIdealized(c, false));
+  EXPECT_FALSE(tree.hasRadius());
+  const auto measured = SurfaceBinding::bind(tree, mesh).measureRadius(tree);
+  tree.setBranchRadius(0, measured[0]);
+  EXPECT_TRUE(tree.hasRadius());
+  for (double r : tree.branches()[0].radius)
+  {
+    EXPECT_NEAR(r, 1.3, 1e-6);
+  }
+}
+
+TEST(SurfaceBinding, DaughterWallNearTheJunctionStaysOnTheDaughter)
+{
+  VesselParameters p;
+  p.shape = VesselShape::Bifurcation;
+  p.bifurcationAngle = 50.0;
+  const auto c = idealizedCenterline(p);
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(c, true));
+  ASSERT_EQ(tree.branches().size(), 3u);
+  SurfaceMesh mesh;
+  // Outer wall points of each daughter just past the junction, where the thick trunk is close.
+  for (int b = 1; b <= 2; ++b)
+  {
+    for (double s : { 1.2, 1.6, 2.0, 3.0 })
+    {
+      const Vec3 x = tree.position(b, s);
+      const Vec3 t = tree.tangent(b, s);
+      Vec3 outward = Vec3(x.x(), 0, 0).normalized();
+      outward = (outward - outward.dot(t) * t).normalized();
+      mesh.points.push_back(x + tree.radius(b, s) * outward);
+    }
+  }
+  const auto binding = SurfaceBinding::bind(tree, mesh);
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    EXPECT_EQ(binding.vertices()[i].branch, i < 4 ? 1 : 2) << "point " << i;
+  }
+}

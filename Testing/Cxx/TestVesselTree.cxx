@@ -1,0 +1,245 @@
+// Unit tests of the vessel model: merging centerline conventions, frames, control points.
+#include "IdealizedVessel.h"
+#include "KdTree.h"
+#include "VesselTree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace vesselmorph;
+
+namespace
+{
+CenterlineInput fromIdealized(const IdealizedCenterline& c)
+{
+  CenterlineInput input;
+  input.points = c.points;
+  input.radius = c.radius;
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  return input;
+}
+
+VesselParameters bifurcation()
+{
+  VesselParameters p;
+  p.shape = VesselShape::Bifurcation;
+  p.radius = 1.0;
+  p.length = 10.0;
+  p.daughterLength = 8.0;
+  p.bifurcationAngle = 60.0;
+  return p;
+}
+
+/** VMTK-style: one polyline per outlet, each from the inlet, sharing the trunk geometrically. */
+CenterlineInput overlappingPaths(double noise)
+{
+  const auto c = idealizedCenterline(bifurcation());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-noise, noise);
+  CenterlineInput input;
+  for (int outlet = 0; outlet < 2; ++outlet)
+  {
+    std::vector<std::int64_t> line;
+    for (size_t i = 0; i < c.points.size(); ++i)
+    {
+      if (c.centerlineId[i][outlet] != 1)
+      {
+        continue;
+      }
+      line.push_back(static_cast<std::int64_t>(input.points.size()));
+      input.points.push_back(c.points[i] + Vec3(jitter(rng), jitter(rng), jitter(rng)));
+      input.radius.push_back(c.radius[i]);
+    }
+    input.lines.push_back(line);
+  }
+  return input;
+}
+}
+
+TEST(KdTree, MatchesBruteForce)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  std::vector<Vec3> pts(500);
+  for (auto& p : pts)
+  {
+    p = Vec3(u(rng), u(rng), u(rng));
+  }
+  KdTree tree(pts);
+  for (int q = 0; q < 100; ++q)
+  {
+    const Vec3 x(u(rng), u(rng), u(rng));
+    const auto found = tree.nearest(x, 5);
+    std::vector<double> d;
+    for (const auto& p : pts)
+    {
+      d.push_back((p - x).norm());
+    }
+    std::sort(d.begin(), d.end());
+    ASSERT_EQ(found.size(), 5u);
+    for (int k = 0; k < 5; ++k)
+    {
+      EXPECT_NEAR((pts[found[k]] - x).norm(), d[k], 1e-12);
+    }
+  }
+}
+
+TEST(VesselTree, StraightTubeIsOneBranch)
+{
+  VesselParameters p;
+  p.radius = 0.5;
+  p.length = 10.0;
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(idealizedCenterline(p)));
+  ASSERT_EQ(tree.branches().size(), 1u);
+  EXPECT_EQ(tree.numberOfJunctions(), 0);
+  EXPECT_EQ(tree.numberOfEnds(), 2);
+  EXPECT_NEAR(tree.branches()[0].length(), 10.0, 1e-9);
+  EXPECT_NEAR(tree.nodes()[tree.inletNode()].position.norm(), 0.0, 1e-12);
+  // Spacing of one radius: 10 / 0.5 = 20 intervals.
+  EXPECT_EQ(tree.controlPoints().size(), 21u);
+  for (const auto& cp : tree.controlPoints())
+  {
+    EXPECT_NEAR(cp.radius, 0.5, 1e-12);
+    EXPECT_NEAR(cp.tangent.z(), 1.0, 1e-9);
+    EXPECT_NEAR(cp.normal.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(cp.normal.dot(cp.tangent), 0.0, 1e-9);
+  }
+  EXPECT_TRUE(tree.controlPoints().front().endpoint);
+  EXPECT_FALSE(tree.controlPoints()[5].endpoint);
+}
+
+TEST(VesselTree, RotationMinimizingFramesOnAPlanarArc)
+{
+  VesselParameters p;
+  p.shape = VesselShape::Curved;
+  p.length = 20.0;
+  p.bendAngle = 120.0;
+  TreeOptions options;
+  options.absoluteSpacing = 0.5;
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(idealizedCenterline(p)), options);
+  ASSERT_EQ(tree.branches().size(), 1u);
+  // On a planar curve a rotation-minimizing frame keeps a constant angle to the plane's normal.
+  const double first = tree.controlPoints().front().normal.y();
+  for (const auto& cp : tree.controlPoints())
+  {
+    EXPECT_NEAR(cp.normal.y(), first, 2e-3);
+    EXPECT_NEAR(cp.normal.dot(cp.tangent), 0.0, 1e-9);
+  }
+  // The end tangent has turned by the bend angle.
+  const auto& last = tree.controlPoints()[tree.branchControlPoints(0).back()];
+  EXPECT_NEAR(std::acos(last.tangent.z()) * 180.0 / 3.14159265358979, 120.0, 1.0);
+}
+
+TEST(VesselTree, SimVascularGraphBecomesThreeBranches)
+{
+  const auto c = idealizedCenterline(bifurcation());
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(c));
+  ASSERT_EQ(tree.branches().size(), 3u);
+  EXPECT_EQ(tree.numberOfJunctions(), 1);
+  EXPECT_EQ(tree.numberOfEnds(), 3);
+  const auto& trunk = tree.branches()[0];
+  EXPECT_EQ(trunk.startNode, tree.inletNode());
+  EXPECT_NEAR((tree.nodes()[trunk.endNode].position - Vec3(0, 0, 10)).norm(), 0.0, 1e-9);
+  for (int b = 1; b < 3; ++b)
+  {
+    EXPECT_EQ(tree.branches()[b].parent, 0);
+    EXPECT_NEAR(tree.branches()[b].length(), 8.0, 1e-9);
+    EXPECT_NEAR(tree.radius(b, 6.0), 0.7937005259840998, 1e-6);
+  }
+  int junctions = 0;
+  for (const auto& cp : tree.controlPoints())
+  {
+    junctions += cp.junction;
+    if (cp.junction)
+    {
+      EXPECT_EQ(cp.neighbours.size(), 3u);
+    }
+  }
+  EXPECT_EQ(junctions, 1);
+}
+
+TEST(VesselTree, OverlappingVmtkPathsMergeIntoATree)
+{
+  const double radius = 1.0;
+  const auto input = overlappingPaths(1e-3 * radius);
+  const auto tree = VesselTree::fromCenterlines(input);
+  ASSERT_EQ(tree.branches().size(), 3u);
+  EXPECT_EQ(tree.numberOfJunctions(), 1);
+  EXPECT_EQ(tree.numberOfEnds(), 3);
+  const auto& junction = tree.nodes()[tree.branches()[0].endNode].position;
+  // The paths part where their distance exceeds a fraction of the radius: close to the true split.
+  EXPECT_LT((junction - Vec3(0, 0, 10)).norm(), 0.5 * radius);
+  // Every input point lies on the merged tree.
+  for (const auto& loc : tree.inputLocations())
+  {
+    EXPECT_LT(loc.distance, 0.3 * radius);
+  }
+  // Both outlet ends are reached.
+  std::vector<Vec3> ends;
+  for (const auto& node : tree.nodes())
+  {
+    if (node.isEnd())
+    {
+      ends.push_back(node.position);
+    }
+  }
+  ASSERT_EQ(ends.size(), 3u);
+}
+
+TEST(VesselTree, BranchSplitTractsMergeLikePaths)
+{
+  // VMTK's branch extractor: each path cut into tracts (cells) at the bifurcation.
+  auto input = overlappingPaths(0.0);
+  CenterlineInput tracts;
+  tracts.points = input.points;
+  tracts.radius = input.radius;
+  for (const auto& line : input.lines)
+  {
+    const size_t cut = line.size() / 2;
+    tracts.lines.push_back(std::vector<std::int64_t>(line.begin(), line.begin() + cut + 1));
+    tracts.lines.push_back(std::vector<std::int64_t>(line.begin() + cut, line.end()));
+  }
+  const auto tree = VesselTree::fromCenterlines(tracts);
+  EXPECT_EQ(tree.branches().size(), 3u);
+  EXPECT_EQ(tree.numberOfJunctions(), 1);
+}
+
+TEST(VesselTree, RejectsBadInput)
+{
+  CenterlineInput empty;
+  EXPECT_THROW(VesselTree::fromCenterlines(empty), InputError);
+  CenterlineInput input;
+  input.points = { Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3(0, 0, 2) };
+  input.lines = { { 0, 1, 2 } };
+  input.radius = { 1.0, -1.0, 1.0 };
+  try
+  {
+    VesselTree::fromCenterlines(input);
+    FAIL() << "negative radius accepted";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("radius at point 1"), std::string::npos) << e.what();
+  }
+  input.radius = { 1.0, 1.0 };
+  EXPECT_THROW(VesselTree::fromCenterlines(input), InputError);
+  input.radius.clear();
+  input.points[1].x() = std::nan("");
+  try
+  {
+    VesselTree::fromCenterlines(input);
+    FAIL() << "NaN point accepted";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("point 1 is not finite"), std::string::npos) << e.what();
+  }
+  input.points[1].x() = 0.0;
+  input.lines = { { 0, 5 } };
+  EXPECT_THROW(VesselTree::fromCenterlines(input), InputError);
+}
