@@ -13,3 +13,12 @@ target_compile_options(VesselMorphZeroD PRIVATE -Wall -Wextra)
 add_executable(vesselmorph-zerod ZeroDMain.cxx)
 target_link_libraries(vesselmorph-zerod PRIVATE VesselMorphZeroD)
 install(TARGETS vesselmorph-zerod)
+
+# Timing of the solver on real and generated models (only with Google Benchmark installed).
+find_package(benchmark QUIET)
+if (benchmark_FOUND)
+  add_executable(vesselmorph-zerod-bench ZeroDBench.cxx)
+  target_link_libraries(vesselmorph-zerod-bench PRIVATE VesselMorphZeroD benchmark::benchmark)
+  target_compile_definitions(vesselmorph-zerod-bench PRIVATE
+    "VESSELMORPH_SHARED_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data\"")
+endif ()

@@ -313,6 +313,7 @@ public:
       block->updateParameters(stageTime);
       block->assembleTime(system_, stageTime);
     }
+    double previousResidual = 0.0;
     for (int iteration = 0;; ++iteration)
     {
       yStage_ = old.y + (next.y - old.y) * alphaF_;
@@ -335,7 +336,13 @@ public:
                 << " iterations; absolute_tolerance " << tolerance_ << ")";
         throw SolverError(message.str());
       }
-      system_.solve(alphaM_, alphaF_ * gamma_ * timeStep_, residual_, increment_);
+      // Chord Newton: keep the last factorization while it still reduces the residual fast;
+      // refactorize when convergence slows and for the second half of the iterations.
+      const bool reuseFactorization = iteration < maxIterations_ / 2 &&
+        (iteration == 0 || maxResidual < 0.1 * previousResidual);
+      previousResidual = maxResidual;
+      system_.solve(
+        alphaM_, alphaF_ * gamma_ * timeStep_, residual_, increment_, reuseFactorization);
       next.ydot += increment_;
       next.y += increment_ * (gamma_ * timeStep_);
     }

@@ -75,8 +75,13 @@ void SparseSystem::residual(
 }
 
 void SparseSystem::solve(double ydotCoefficient, double yCoefficient,
-  const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
+  const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool allowStaleFactorization)
 {
+  if (allowStaleFactorization && !factorizedValues_.empty())
+  {
+    x = lu_.solve(rhs);
+    return;
+  }
   double* values = jacobian_.valuePtr();
   const size_t nonZeros = e_.size();
   for (size_t k = 0; k < nonZeros; ++k)

@@ -17,7 +17,8 @@ namespace vesselmorph::zerod
  * The pattern is recorded once: blocks assemble into a recording system, finishPattern()
  * builds the compressed pattern and runs the LU's symbolic analysis. Afterwards entries are
  * addressed by (row, column) with a short binary search in the column. The numerical
- * factorization is reused while the Jacobian values do not change (linear models).
+ * factorization is reused while the Jacobian values do not change (linear models) and, on
+ * request, for chord Newton steps of nonlinear models.
  */
 class SparseSystem
 {
@@ -39,9 +40,11 @@ public:
   void residual(const Eigen::VectorXd& y, const Eigen::VectorXd& ydot, Eigen::VectorXd& out) const;
 
   /// Solves (ydotCoefficient·(E + ∂c/∂ẏ) + yCoefficient·(F + ∂c/∂y))·x = rhs.
+  /// With `allowStaleFactorization` an existing factorization is reused even if the matrix
+  /// has changed since (chord Newton step); otherwise it is refactorized when changed.
   /// @throws SolverError when the matrix is singular.
   void solve(double ydotCoefficient, double yCoefficient, const Eigen::VectorXd& rhs,
-    Eigen::VectorXd& x);
+    Eigen::VectorXd& x, bool allowStaleFactorization = false);
 
 private:
   double& entry(std::vector<double>& values, int row, int col);
