@@ -18,7 +18,8 @@ enum class BlockCategory
   Junction,
   BoundaryCondition,
   Chamber,
-  Valve
+  Valve,
+  Heart
 };
 
 /// @brief How a parameter is given in the input.

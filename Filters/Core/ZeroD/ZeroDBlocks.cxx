@@ -627,6 +627,7 @@ public:
 
   int numberOfEquations() const override { return 2; }
   bool hasSolutionTerms() const override { return true; }
+  bool switches() const override { return true; }
 
   void assembleConstant(SparseSystem& s) override
   {
@@ -644,6 +645,340 @@ public:
 
 private:
   int rMax_, rMin_;
+};
+
+/// @brief ClosedLoopRCR: RCR Windkessel passing its outflow on (to the closed-loop heart):
+///   Q_in − Q_out − C·dPc/dt = 0,  P_in − Rp·Q_in − Pc = 0,  Pc − Rd·Q_out − P_out = 0.
+class ClosedLoopRCR : public Block
+{
+public:
+  ClosedLoopRCR(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , proximal_(addParameter(p["Rp"], period))
+    , capacitance_(addParameter(p["C"], period))
+    , distal_(addParameter(p["Rd"], period))
+  {
+  }
+  int numberOfEquations() const override { return 3; }
+  std::vector<std::string> internalVariableNames() const override { return { "P_c" }; }
+
+  void setSteady(bool steady) override
+  {
+    Block::setSteady(steady);
+    if (steady)
+    {
+      parameters_[capacitance_].setSteady(true, 0.0);
+    }
+  }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[Q_IN]) = -1.0;
+    s.F(eq_[0], var_[Q_OUT]) = 1.0;
+    s.E(eq_[0], var_[4]) = param(capacitance_);
+    s.F(eq_[1], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_IN]) = -param(proximal_);
+    s.F(eq_[1], var_[4]) = -1.0;
+    s.F(eq_[2], var_[P_OUT]) = -1.0;
+    s.F(eq_[2], var_[Q_OUT]) = -param(distal_);
+    s.F(eq_[2], var_[4]) = 1.0;
+  }
+
+private:
+  int proximal_, capacitance_, distal_;
+};
+
+/**
+ * @brief svZeroDSolver's ClosedLoopHeartAndPulmonary (Sankaran et al. 2012): four chambers
+ * with Fourier-series ventricular elastance, exponential atrial pressure–volume relations,
+ * diode valves and a pulmonary RC. Inlet: venous return; outlet: aorta.
+ *
+ * Internal variables (after the inlet and outlet node): V_RA, Q_RA, P_RV, V_RV, Q_RV, P_pul,
+ * P_LA, V_LA, Q_LA, P_LV, V_LV, Q_LV.
+ */
+class ClosedLoopHeartPulmonary : public Block
+{
+public:
+  enum Variable
+  {
+    P_RA = 0,
+    P_AORTA = 2,
+    V_RA = 4,
+    Q_RA = 5,
+    P_RV = 6,
+    V_RV = 7,
+    Q_RV = 8,
+    P_PUL = 9,
+    P_LA = 10,
+    V_LA = 11,
+    Q_LA = 12,
+    P_LV = 13,
+    V_LV = 14,
+    Q_LV = 15
+  };
+
+  ClosedLoopHeartPulmonary(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , period_(period)
+  {
+    for (const char* parameter : { "Tsa", "tpwave", "Erv_s", "Elv_s", "iml", "imr", "Lra_v",
+           "Rra_v", "Lrv_a", "Rrv_a", "Lla_v", "Rla_v", "Llv_a", "Rlv_ao", "Vrv_u", "Vlv_u", "Rpd",
+           "Cp", "Cpa", "Kxp_ra", "Kxv_ra", "Kxp_la", "Kxv_la", "Emax_ra", "Emax_la", "Vaso_ra",
+           "Vaso_la" })
+    {
+      addParameter(p[parameter], period);
+    }
+  }
+
+  int numberOfEquations() const override { return 14; }
+  bool switches() const override { return true; }
+  std::vector<std::string> internalVariableNames() const override
+  {
+    return { "V_RA", "Q_RA", "P_RV", "V_RV", "Q_RV", "P_pul", "P_LA", "V_LA", "Q_LA", "P_LV",
+      "V_LV", "Q_LV" };
+  }
+  bool hasSolutionTerms() const override { return true; }
+
+  double intramyocardialScaling(bool left) const { return param(left ? IML : IMR); }
+  int ventriclePressureVariable(bool left) const { return var_[left ? P_LV : P_RV]; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[P_RA]) = 1.0;
+    s.E(eq_[1], var_[P_AORTA]) = param(CPA);
+    s.F(eq_[1], var_[3]) = 1.0;
+    s.E(eq_[2], var_[V_RA]) = 1.0;
+    s.F(eq_[2], var_[1]) = -1.0;
+    s.E(eq_[3], var_[Q_RA]) = param(LRA_V);
+    s.F(eq_[3], var_[P_RA]) = -1.0;
+    s.F(eq_[3], var_[P_RV]) = 1.0;
+    s.F(eq_[4], var_[P_RV]) = 1.0;
+    s.E(eq_[5], var_[V_RV]) = 1.0;
+    s.E(eq_[6], var_[Q_RV]) = param(LRV_A);
+    s.F(eq_[6], var_[P_RV]) = -1.0;
+    s.F(eq_[6], var_[P_PUL]) = 1.0;
+    s.E(eq_[7], var_[P_PUL]) = param(CP);
+    s.F(eq_[7], var_[P_PUL]) = 1.0 / param(RPD);
+    s.F(eq_[7], var_[P_LA]) = -1.0 / param(RPD);
+    s.F(eq_[8], var_[P_LA]) = 1.0;
+    s.E(eq_[9], var_[V_LA]) = 1.0;
+    s.E(eq_[10], var_[Q_LA]) = param(LLA_V);
+    s.F(eq_[10], var_[P_LA]) = -1.0;
+    s.F(eq_[10], var_[P_LV]) = 1.0;
+    s.F(eq_[11], var_[P_LV]) = 1.0;
+    s.E(eq_[12], var_[V_LV]) = 1.0;
+    s.F(eq_[13], var_[P_AORTA]) = 1.0;
+    s.F(eq_[13], var_[P_LV]) = -1.0;
+    s.E(eq_[13], var_[Q_LV]) = param(LLV_A);
+  }
+
+  void assembleTime(SparseSystem& s, double time) override
+  {
+    const double tCycle = std::fmod(time, period_);
+    atrialActivation_ = atrialActivation(tCycle);
+    const double ventricular = ventricularElastance(tCycle);
+    const double Erv = ventricular * param(ERV_S);
+    const double Elv = ventricular * param(ELV_S);
+    s.F(eq_[0], var_[V_RA]) = -atrialActivation_ * param(EMAX_RA);
+    s.F(eq_[4], var_[V_RV]) = -Erv;
+    s.C(eq_[4]) = Erv * param(VRV_U);
+    s.F(eq_[8], var_[V_LA]) = -atrialActivation_ * param(EMAX_LA);
+    s.F(eq_[11], var_[V_LV]) = -Elv;
+    s.C(eq_[11]) = Elv * param(VLV_U);
+  }
+
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    const double A = atrialActivation_;
+    // Passive atrial pressure–volume: Kxp·(exp(Kxv·(V − Vaso)) − 1).
+    const double raExp = std::exp((y[var_[V_RA]] - param(VASO_RA)) * param(KXV_RA));
+    const double laExp = std::exp((y[var_[V_LA]] - param(VASO_LA)) * param(KXV_LA));
+    const double psiRa = param(KXP_RA) * (raExp - 1.0);
+    const double psiLa = param(KXP_LA) * (laExp - 1.0);
+    s.C(eq_[0]) = A * param(EMAX_RA) * param(VASO_RA) + psiRa * (A - 1.0);
+    s.dCdy(eq_[0], var_[V_RA]) = param(KXP_RA) * raExp * param(KXV_RA) * (A - 1.0);
+    s.C(eq_[8]) = A * param(EMAX_LA) * param(VASO_LA) + psiLa * (A - 1.0);
+    s.dCdy(eq_[8], var_[V_LA]) = param(KXP_LA) * laExp * param(KXV_LA) * (A - 1.0);
+
+    // A valve is closed when the pressure does not push forward and there is no forward flow.
+    auto open = [&y, this](int upstream, int downstream, int flow) {
+      return (y[var_[upstream]] <= y[var_[downstream]] && y[var_[flow]] <= 0.0) ? 0.0 : 1.0;
+    };
+    tricuspid_ = open(P_RA, P_RV, Q_RA);
+    pulmonary_ = open(P_RV, P_PUL, Q_RV);
+    mitral_ = open(P_LA, P_LV, Q_LA);
+    aortic_ = open(P_LV, P_AORTA, Q_LV);
+
+    s.F(eq_[1], var_[Q_LV]) = -aortic_;
+    s.F(eq_[7], var_[Q_RV]) = -pulmonary_;
+    s.F(eq_[2], var_[Q_RA]) = tricuspid_;
+    s.F(eq_[5], var_[Q_RA]) = -tricuspid_;
+    s.F(eq_[5], var_[Q_RV]) = pulmonary_;
+    s.F(eq_[9], var_[Q_RV]) = -pulmonary_;
+    s.F(eq_[9], var_[Q_LA]) = mitral_;
+    s.F(eq_[12], var_[Q_LA]) = -mitral_;
+    s.F(eq_[12], var_[Q_LV]) = aortic_;
+    s.F(eq_[3], var_[Q_RA]) = param(RRA_V) * tricuspid_;
+    s.F(eq_[6], var_[Q_RV]) = param(RRV_A) * pulmonary_;
+    s.F(eq_[10], var_[Q_LA]) = param(RLA_V) * mitral_;
+    s.F(eq_[13], var_[Q_LV]) = param(RLV_AO) * aortic_;
+  }
+
+  void postSolve(Eigen::VectorXd& y) override
+  {
+    const std::pair<double, int> valves[] = { { tricuspid_, Q_RA }, { pulmonary_, Q_RV },
+      { mitral_, Q_LA }, { aortic_, Q_LV } };
+    for (const auto& [state, flow] : valves)
+    {
+      if (state < 0.5)
+      {
+        y[var_[flow]] = 0.0;
+      }
+    }
+  }
+
+private:
+  enum ParameterId
+  {
+    TSA,
+    TPWAVE,
+    ERV_S,
+    ELV_S,
+    IML,
+    IMR,
+    LRA_V,
+    RRA_V,
+    LRV_A,
+    RRV_A,
+    LLA_V,
+    RLA_V,
+    LLV_A,
+    RLV_AO,
+    VRV_U,
+    VLV_U,
+    RPD,
+    CP,
+    CPA,
+    KXP_RA,
+    KXV_RA,
+    KXP_LA,
+    KXV_LA,
+    EMAX_RA,
+    EMAX_LA,
+    VASO_RA,
+    VASO_LA
+  };
+
+  /// Atrial activation: a cosine pulse of length Tsa·T wrapping around the cycle start.
+  double atrialActivation(double tCycle) const
+  {
+    const double T = period_;
+    const double Tsa = T * param(TSA);
+    const double tpwave = T / param(TPWAVE);
+    if (tCycle <= tpwave)
+    {
+      return 0.5 * (1.0 - std::cos(2.0 * M_PI * (tCycle - tpwave + Tsa) / Tsa));
+    }
+    if (tCycle >= (T - Tsa) + tpwave && tCycle < T)
+    {
+      return 0.5 * (1.0 - std::cos(2.0 * M_PI * (tCycle - tpwave - (T - Tsa)) / Tsa));
+    }
+    return 0.0;
+  }
+
+  /// Normalized ventricular elastance as svZeroDSolver's 25-mode Fourier series.
+  double ventricularElastance(double tCycle) const
+  {
+    static const double modes[25][2] = { { 0.283748803, 0.000000000 },
+      { 0.031830626, -0.374299825 }, { -0.209472400, -0.018127770 },
+      { 0.020520047, 0.073971113 }, { 0.008316883, -0.047249597 },
+      { -0.041677660, 0.003212163 }, { 0.000867323, 0.019441411 },
+      { -0.001675379, -0.005565534 }, { -0.011252277, 0.003401432 },
+      { -0.000414677, 0.008376795 }, { 0.000253749, -0.000071880 },
+      { -0.002584966, 0.001566861 }, { 0.000584752, 0.003143555 },
+      { 0.000028502, -0.000024787 }, { 0.000022961, -0.000007476 },
+      { 0.000018735, -0.000001281 }, { 0.000015573, 0.000001781 },
+      { 0.000013133, 0.000003494 }, { 0.000011199, 0.000004507 },
+      { 0.000009634, 0.000005117 }, { 0.000008343, 0.000005481 },
+      { 0.000007265, 0.000005687 }, { 0.000006354, 0.000005789 },
+      { 0.000005575, 0.000005821 }, { 0.000004903, 0.000005805 } };
+    double elastance = 0.0;
+    for (int i = 0; i < 25; ++i)
+    {
+      const double phase = 2.0 * M_PI * i * tCycle / period_;
+      elastance += modes[i][0] * std::cos(phase) - modes[i][1] * std::sin(phase);
+    }
+    return elastance;
+  }
+
+  double period_;
+  double atrialActivation_ = 0.0;
+  double tricuspid_ = 1.0, pulmonary_ = 1.0, mitral_ = 1.0, aortic_ = 1.0;
+};
+
+/// @brief ClosedLoopCoronaryLeft/Right: coronary bed Ra – Ca – Ram – Cim – Rv returning to
+/// the heart, intramyocardial pressure = im·(left or right ventricular pressure).
+class ClosedLoopCoronary : public Block
+{
+public:
+  ClosedLoopCoronary(const std::string& name, const ParameterReader& p, double period, bool left)
+    : Block(name)
+    , left_(left)
+    , ra_(addParameter(p["Ra"], period))
+    , ram_(addParameter(p["Ram"], period))
+    , rv_(addParameter(p["Rv"], period))
+    , ca_(addParameter(p["Ca"], period))
+    , cim_(addParameter(p["Cim"], period))
+  {
+  }
+
+  int numberOfEquations() const override { return 3; }
+  std::vector<std::string> internalVariableNames() const override { return { "volume_im" }; }
+
+  void link(const ClosedLoopHeartPulmonary& heart)
+  {
+    intramyocardialScaling_ = heart.intramyocardialScaling(left_);
+    ventricle_ = heart.ventriclePressureVariable(left_);
+  }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    const double Ra = param(ra_);
+    const double Ram = param(ram_);
+    const double Rv = param(rv_);
+    const double Ca = param(ca_);
+    const double Cim = param(cim_);
+    s.E(eq_[0], var_[P_IN]) = -Ram * Ca;
+    s.E(eq_[0], var_[Q_IN]) = Ram * Ra * Ca;
+    s.E(eq_[1], var_[P_IN]) = -Ca;
+    s.E(eq_[1], var_[Q_IN]) = Ca * Ra;
+    s.E(eq_[1], var_[4]) = -1.0;
+    s.F(eq_[0], var_[P_IN]) = -1.0;
+    s.F(eq_[0], var_[Q_IN]) = Ra + Ram;
+    s.F(eq_[0], var_[P_OUT]) = 1.0;
+    s.F(eq_[0], var_[Q_OUT]) = Rv;
+    s.F(eq_[1], var_[Q_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_OUT]) = -1.0;
+    s.F(eq_[2], var_[P_OUT]) = Cim;
+    s.F(eq_[2], var_[Q_OUT]) = Cim * Rv;
+    s.F(eq_[2], var_[4]) = -1.0;
+  }
+
+  bool hasSolutionTerms() const override { return true; }
+
+  /// Intramyocardial pressure im·P_ventricle. Deliberately without its Jacobian entry, as in
+  /// svZeroDSolver: with the heart's switching valves the converged state depends on the
+  /// Newton path, and matching svZeroDSolver's results needs its exact iteration.
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    s.C(eq_[2]) = -param(cim_) * intramyocardialScaling_ * y[ventricle_];
+  }
+
+private:
+  bool left_;
+  int ra_, ram_, rv_, ca_, cim_;
+  double intramyocardialScaling_ = 0.0;
+  int ventricle_ = -1;
 };
 
 /// @brief Chamber activation in [0, 1] over the cardiac cycle (svZeroDSolver's functions).
@@ -846,6 +1181,30 @@ private:
 
 } // namespace
 
+void linkClosedLoopCoronaries(const std::vector<std::unique_ptr<Block>>& blocks)
+{
+  const ClosedLoopHeartPulmonary* heart = nullptr;
+  for (const auto& block : blocks)
+  {
+    if (auto* candidate = dynamic_cast<const ClosedLoopHeartPulmonary*>(block.get()))
+    {
+      heart = candidate;
+    }
+  }
+  for (const auto& block : blocks)
+  {
+    if (auto* coronary = dynamic_cast<ClosedLoopCoronary*>(block.get()))
+    {
+      if (!heart)
+      {
+        throw InputError("Closed-loop coronary '" + coronary->name() +
+          "' needs a ClosedLoopHeartAndPulmonary block");
+      }
+      coronary->link(*heart);
+    }
+  }
+}
+
 std::unique_ptr<Block> createBlock(const std::string& type, const std::string& name,
   const ParameterMap& parameters, const std::optional<ActivationFunction>& activation,
   double cardiacPeriod)
@@ -885,6 +1244,14 @@ std::unique_ptr<Block> createBlock(const std::string& type, const std::string& n
     return std::make_unique<OpenLoopCoronaryBC>(name, p, T, false);
   if (type == "CORONARY_VAR_RES")
     return std::make_unique<OpenLoopCoronaryBC>(name, p, T, true);
+  if (type == "ClosedLoopRCR")
+    return std::make_unique<ClosedLoopRCR>(name, p, T);
+  if (type == "ClosedLoopCoronaryLeft")
+    return std::make_unique<ClosedLoopCoronary>(name, p, T, true);
+  if (type == "ClosedLoopCoronaryRight")
+    return std::make_unique<ClosedLoopCoronary>(name, p, T, false);
+  if (type == "ClosedLoopHeartAndPulmonary")
+    return std::make_unique<ClosedLoopHeartPulmonary>(name, p, T);
   if (type == "ValveTanh")
     return std::make_unique<ValveTanh>(name, p, T);
   if (type == "PiecewiseValve")

@@ -78,6 +78,10 @@ public:
   {
   }
   virtual bool hasSolutionTerms() const { return false; }
+  /// True for discontinuous (switching) solution terms such as diode valves.
+  virtual bool switches() const { return false; }
+  /// Adjusts the previous Newton iterate before the increment is added (closed heart valves).
+  virtual void postSolve(Eigen::VectorXd& /*y*/) {}
   /// Parameters derived from the initial state (open-loop coronary).
   virtual void setupInitialState(const Eigen::VectorXd& /*y*/, const Eigen::VectorXd& /*ydot*/) {}
 
@@ -93,6 +97,9 @@ protected:
 private:
   std::string name_;
 };
+
+/// Connects closed-loop coronary blocks to the heart's ventricle pressures (after DOF setup).
+void linkClosedLoopCoronaries(const std::vector<std::unique_ptr<Block>>& blocks);
 
 /// Creates the block implementing svZeroDSolver type `type`, or throws InputError.
 std::unique_ptr<Block> createBlock(const std::string& type, const std::string& name,

@@ -309,7 +309,12 @@ void readBoundaryConditions(const json& input, Model& model)
     bc.type = stringMember(entry, "bc_type", where);
     const BlockTypeSpec& spec =
       requireBlockType(bc.type, BlockCategory::BoundaryCondition, bc.name);
-    bc.parameters = readParameters(member(entry, "bc_values", where), spec, bc.type + " " + where);
+    const json& values = member(entry, "bc_values", where);
+    bc.parameters = readParameters(values, spec, bc.type + " " + where);
+    if (values.is_object() && values.contains("closed_loop_outlet"))
+    {
+      bc.closedLoopOutlet = toBoolean(values["closed_loop_outlet"], "closed_loop_outlet", where);
+    }
     model.boundaryConditions.push_back(std::move(bc));
   }
 }
@@ -488,12 +493,23 @@ void readClosedLoop(const json& input, Model& model)
   for (size_t i = 0; i < blocks.size(); ++i)
   {
     const std::string where = "closed_loop_blocks[" + std::to_string(i) + "]";
-    const std::string type = stringMember(blocks[i], "closed_loop_type", where);
+    const json& entry = blocks[i];
+    const std::string type = stringMember(entry, "closed_loop_type", where);
     if (type != "ClosedLoopHeartAndPulmonary")
     {
       throw InputError("Unknown closed_loop_type '" + type + "' in " + where);
     }
-    model.closedLoopHeart = ClosedLoopHeart{};
+    if (model.closedLoopHeart)
+    {
+      throw InputError("Only one ClosedLoopHeartAndPulmonary block is allowed (" + where + ")");
+    }
+    ClosedLoopHeart heart;
+    heart.cardiacPeriod = toNumber(
+      member(entry, "cardiac_cycle_period", where), "cardiac_cycle_period", where);
+    heart.parameters = readParameters(
+      objectMember(entry, "parameters", where), *findBlockType(type), type + " " + where);
+    heart.outletBlocks = blockNames(member(entry, "outlet_blocks", where), "outlet_blocks", where);
+    model.closedLoopHeart = std::move(heart);
   }
 }
 

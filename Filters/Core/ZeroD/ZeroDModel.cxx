@@ -119,6 +119,21 @@ const std::vector<BlockTypeSpec>& blockTypes()
       { required("Ra1"), required("Rv1"), required("Ca"), required("Cc"), series("Pim"),
         required("P_v", false), required("Ra2_min"), required("Ra2_max"), required("T_vc"),
         required("T_vr"), text("closed_loop_outlet", true) } },
+    { "ClosedLoopRCR", BlockCategory::BoundaryCondition,
+      { required("Rp"), required("C"), required("Rd"), text("closed_loop_outlet", true) } },
+    { "ClosedLoopCoronaryLeft", BlockCategory::BoundaryCondition,
+      { required("Ra"), required("Ram"), required("Rv"), required("Ca"), required("Cim") } },
+    { "ClosedLoopCoronaryRight", BlockCategory::BoundaryCondition,
+      { required("Ra"), required("Ram"), required("Rv"), required("Ca"), required("Cim") } },
+    { "ClosedLoopHeartAndPulmonary", BlockCategory::Heart,
+      { required("Tsa"), required("tpwave"), required("Erv_s"), required("Elv_s"),
+        required("iml"), required("imr"), required("Lra_v"), required("Rra_v"),
+        required("Lrv_a"), required("Rrv_a"), required("Lla_v"), required("Rla_v"),
+        required("Llv_a"), required("Rlv_ao"), required("Vrv_u", false),
+        required("Vlv_u", false), required("Rpd"), required("Cp"), required("Cpa"),
+        required("Kxp_ra", false), required("Kxv_ra", false), required("Kxp_la", false),
+        required("Kxv_la", false), required("Emax_ra"), required("Emax_la"),
+        required("Vaso_ra", false), required("Vaso_la", false) } },
     { "ValveTanh", BlockCategory::Valve,
       { required("Rmax"), required("Rmin"), required("Steepness"),
         text("upstream_block", false), text("downstream_block", false) } },
@@ -162,8 +177,7 @@ const BlockTypeSpec* findBlockType(const std::string& type)
 
 bool isKnownUnsupportedBlockType(const std::string& type)
 {
-  static const std::set<std::string> unsupported = { "ClosedLoopHeartAndPulmonary",
-    "ClosedLoopRCR", "ClosedLoopCoronaryLeft", "ClosedLoopCoronaryRight", "ChamberSphere",
+  static const std::set<std::string> unsupported = { "ChamberSphere",
     "ChamberElastanceInductorExponential", "BloodVesselRC", "SimplifiedRCR" };
   return unsupported.count(type) > 0;
 }
@@ -182,6 +196,8 @@ std::string categoryName(BlockCategory category)
       return "chamber";
     case BlockCategory::Valve:
       return "valve";
+    case BlockCategory::Heart:
+      return "closed-loop heart";
   }
   return "block";
 }
@@ -381,12 +397,6 @@ void validateModel(const Model& model)
   {
     throw InputError("The model has no boundary conditions");
   }
-  if (model.closedLoopHeart)
-  {
-    throw UnsupportedFeatureError(
-      "Block type ClosedLoopHeartAndPulmonary is not supported by VesselMorph's 0D solver");
-  }
-
   PeriodCheck periods;
   std::set<std::string> names;
   auto addName = [&names](const std::string& name, const std::string& what) {
@@ -420,6 +430,37 @@ void validateModel(const Model& model)
   {
     checkBlock(BlockCategory::Chamber, chamber.type, chamber.name, chamber.parameters, periods);
     addName(chamber.name, "chamber");
+  }
+  if (model.closedLoopHeart)
+  {
+    const ClosedLoopHeart& heart = *model.closedLoopHeart;
+    checkBlock(BlockCategory::Heart, "ClosedLoopHeartAndPulmonary", "CLH", heart.parameters,
+      periods);
+    if (!(heart.cardiacPeriod > 0.0))
+    {
+      throw InputError("cardiac_cycle_period of ClosedLoopHeartAndPulmonary must be > 0");
+    }
+    periods.add(heart.cardiacPeriod, "cardiac_cycle_period of ClosedLoopHeartAndPulmonary");
+    for (const char* name : { "CLH", "J_heart_inlet", "J_heart_outlet" })
+    {
+      addName(name, "closed-loop heart");
+    }
+    if (sim.steadyInitial)
+    {
+      throw InputError("steady_initial is not compatible with ClosedLoopHeartAndPulmonary; "
+                       "set it to false and give an initial_condition");
+    }
+  }
+  else
+  {
+    for (const auto& bc : model.boundaryConditions)
+    {
+      if (bc.type.rfind("ClosedLoop", 0) == 0 && bc.type != "ClosedLoopRCR")
+      {
+        throw InputError(bc.type + " boundary condition '" + bc.name +
+          "' needs a ClosedLoopHeartAndPulmonary block");
+      }
+    }
   }
   if (sim.cardiacPeriod)
   {
@@ -482,6 +523,13 @@ void validateModel(const Model& model)
         throw InputError("Parameter 'R' of resistive_junction '" + junction.name +
           "' needs one value per inlet and outlet (" + std::to_string(ports) + ")");
       }
+    }
+  }
+  if (model.closedLoopHeart)
+  {
+    for (const auto& name : model.closedLoopHeart->outletBlocks)
+    {
+      requireBlock(name, "outlet_blocks of ClosedLoopHeartAndPulmonary");
     }
   }
   for (const auto& valve : model.valves)

@@ -94,6 +94,8 @@ struct BoundaryCondition
   std::string name;
   std::string type;
   ParameterMap parameters;
+  /// ClosedLoopRCR only: the outlet returns to the closed-loop heart's inlet junction.
+  bool closedLoopOutlet = false;
 
   /// Prescribed flow Q(t), periodic; one value gives a steady flow.
   static BoundaryCondition flow(
@@ -132,7 +134,12 @@ struct Valve
   std::string downstream;
 };
 
-/// @brief The closed-loop heart and pulmonary circulation (`closed_loop_blocks`).
+/**
+ * @brief The closed-loop heart and pulmonary circulation (`closed_loop_blocks`,
+ * svZeroDSolver's ClosedLoopHeartAndPulmonary). Named "CLH"; it receives the closed-loop
+ * boundary conditions through junction "J_heart_inlet" and feeds `outletBlocks` through
+ * junction "J_heart_outlet".
+ */
 struct ClosedLoopHeart
 {
   double cardiacPeriod = 0.0;

@@ -66,6 +66,10 @@ double cardiacPeriodOf(const Model& model)
     }
     return std::nullopt;
   };
+  if (model.closedLoopHeart)
+  {
+    return model.closedLoopHeart->cardiacPeriod;
+  }
   for (const auto& vessel : model.vessels)
   {
     if (auto period = seriesPeriod(vessel.parameters))
@@ -117,6 +121,12 @@ Network buildNetwork(const Model& model, double period)
   {
     add(junction.type, junction.name, junction.parameters, none);
   }
+  if (model.closedLoopHeart)
+  {
+    add("ClosedLoopHeartAndPulmonary", "CLH", model.closedLoopHeart->parameters, none);
+    add("NORMAL_JUNCTION", "J_heart_inlet", {}, none);
+    add("NORMAL_JUNCTION", "J_heart_outlet", {}, none);
+  }
   for (const auto& valve : model.valves)
   {
     add(valve.type, valve.name, valve.parameters, none);
@@ -142,6 +152,20 @@ Network buildNetwork(const Model& model, double period)
     for (const auto& outlet : junction.outlets)
       connections.emplace_back(junction.name, outlet);
   }
+  if (model.closedLoopHeart)
+  {
+    connections.emplace_back("J_heart_inlet", "CLH");
+    for (const auto& bc : model.boundaryConditions)
+    {
+      const bool returnsToHeart = bc.type == "ClosedLoopRCR" ? bc.closedLoopOutlet
+                                                             : bc.type.rfind("ClosedLoop", 0) == 0;
+      if (returnsToHeart)
+        connections.emplace_back(bc.name, "J_heart_inlet");
+    }
+    connections.emplace_back("CLH", "J_heart_outlet");
+    for (const auto& outlet : model.closedLoopHeart->outletBlocks)
+      connections.emplace_back("J_heart_outlet", outlet);
+  }
   for (const auto& valve : model.valves)
   {
     connections.emplace_back(valve.upstream, valve.name);
@@ -164,16 +188,22 @@ Network buildNetwork(const Model& model, double period)
     const Block& block = *net.blocks[b];
     const size_t ins = block.inletNodes.size();
     const size_t outs = block.outletNodes.size();
-    const bool isBoundary = b >= model.vessels.size() &&
-      b < model.vessels.size() + model.boundaryConditions.size();
-    const bool isJunction = b >= model.vessels.size() + model.boundaryConditions.size() &&
-      b < model.vessels.size() + model.boundaryConditions.size() + model.junctions.size();
-    if (isBoundary && ins + outs != 1)
+    const std::string& type = types[b];
+    const bool isJunction = type == "NORMAL_JUNCTION" || type == "BloodVesselJunction" ||
+      type == "resistive_junction";
+    const bool isTerminal = b >= model.vessels.size() &&
+      b < model.vessels.size() + model.boundaryConditions.size() &&
+      type.rfind("ClosedLoop", 0) != 0;
+    if (isTerminal && ins + outs != 1)
     {
       throw InputError("Boundary condition '" + block.name() + "' is connected to " +
         std::to_string(ins + outs) + " blocks; it needs exactly one");
     }
-    if (!isBoundary && !isJunction && (ins != 1 || outs != 1))
+    if (isJunction && (ins == 0 || outs == 0))
+    {
+      throw InputError("Junction '" + block.name() + "' needs at least one inlet and one outlet");
+    }
+    if (!isTerminal && !isJunction && (ins != 1 || outs != 1))
     {
       throw InputError("Block '" + block.name() + "' has " + std::to_string(ins) +
         " inlet and " + std::to_string(outs) +
@@ -217,6 +247,7 @@ Network buildNetwork(const Model& model, double period)
         { block.name(), flowOf(in), flowOf(out), pressureOf(in), pressureOf(out) });
     }
   }
+  linkClosedLoopCoronaries(net.blocks);
   if (equations != net.size())
   {
     throw InputError("The 0D model is not well posed: " + std::to_string(equations) +
@@ -293,6 +324,8 @@ public:
     , gamma_(0.5 + alphaM_ - alphaF_)
     , tolerance_(sim.absoluteTolerance)
     , maxIterations_(sim.maximumNonlinearIterations)
+    , chordNewton_(std::all_of(net.nonlinearBlocks.begin(), net.nonlinearBlocks.end(),
+        [](const Block* block) { return !block->switches(); }))
   {
     // Record the sparsity pattern with every contribution, then assemble the constant part.
     const Eigen::VectorXd ones = Eigen::VectorXd::Ones(net.size());
@@ -338,11 +371,17 @@ public:
       }
       // Chord Newton: keep the last factorization while it still reduces the residual fast;
       // refactorize when convergence slows and for the second half of the iterations.
-      const bool reuseFactorization = iteration < maxIterations_ / 2 &&
+      // Switching blocks make the converged state depend on the iteration path, so they
+      // always get svZeroDSolver's full Newton steps.
+      const bool reuseFactorization = chordNewton_ && iteration < maxIterations_ / 2 &&
         (iteration == 0 || maxResidual < 0.1 * previousResidual);
       previousResidual = maxResidual;
       system_.solve(
         alphaM_, alphaF_ * gamma_ * timeStep_, residual_, increment_, reuseFactorization);
+      for (Block* block : net_.nonlinearBlocks)
+      {
+        block->postSolve(next.y);
+      }
       next.ydot += increment_;
       next.y += increment_ * (gamma_ * timeStep_);
     }
@@ -369,6 +408,7 @@ private:
   double alphaM_, alphaF_, gamma_;
   double tolerance_;
   int maxIterations_;
+  bool chordNewton_;
   Eigen::VectorXd yStage_, ydotStage_, residual_, increment_;
 };
 
