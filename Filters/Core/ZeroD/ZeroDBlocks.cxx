@@ -647,6 +647,49 @@ private:
   int rMax_, rMin_;
 };
 
+/// Atrial activation: a cosine pulse of length Tsa·T wrapping around the cycle start, ending
+/// at T/tpwave (Sankaran et al. 2012).
+double wrappingCosine(double tCycle, double period, double tsaFraction, double tpwaveDivisor)
+{
+  const double T = period;
+  const double Tsa = T * tsaFraction;
+  const double tpwave = T / tpwaveDivisor;
+  if (tCycle <= tpwave)
+  {
+    return 0.5 * (1.0 - std::cos(2.0 * M_PI * (tCycle - tpwave + Tsa) / Tsa));
+  }
+  if (tCycle >= (T - Tsa) + tpwave && tCycle < T)
+  {
+    return 0.5 * (1.0 - std::cos(2.0 * M_PI * (tCycle - tpwave - (T - Tsa)) / Tsa));
+  }
+  return 0.0;
+}
+
+/// Ventricular elastance shape: svZeroDSolver's 25-mode Fourier series (not normalized).
+double ventricularFourier(double tCycle, double period)
+{
+  static const double modes[25][2] = { { 0.283748803, 0.000000000 },
+    { 0.031830626, -0.374299825 }, { -0.209472400, -0.018127770 },
+    { 0.020520047, 0.073971113 }, { 0.008316883, -0.047249597 },
+    { -0.041677660, 0.003212163 }, { 0.000867323, 0.019441411 },
+    { -0.001675379, -0.005565534 }, { -0.011252277, 0.003401432 },
+    { -0.000414677, 0.008376795 }, { 0.000253749, -0.000071880 },
+    { -0.002584966, 0.001566861 }, { 0.000584752, 0.003143555 },
+    { 0.000028502, -0.000024787 }, { 0.000022961, -0.000007476 },
+    { 0.000018735, -0.000001281 }, { 0.000015573, 0.000001781 },
+    { 0.000013133, 0.000003494 }, { 0.000011199, 0.000004507 },
+    { 0.000009634, 0.000005117 }, { 0.000008343, 0.000005481 },
+    { 0.000007265, 0.000005687 }, { 0.000006354, 0.000005789 },
+    { 0.000005575, 0.000005821 }, { 0.000004903, 0.000005805 } };
+  double elastance = 0.0;
+  for (int i = 0; i < 25; ++i)
+  {
+    const double phase = 2.0 * M_PI * i * tCycle / period;
+    elastance += modes[i][0] * std::cos(phase) - modes[i][1] * std::sin(phase);
+  }
+  return elastance;
+}
+
 /// @brief ClosedLoopRCR: RCR Windkessel passing its outflow on (to the closed-loop heart):
 ///   Q_in − Q_out − C·dPc/dt = 0,  P_in − Rp·Q_in − Pc = 0,  Pc − Rd·Q_out − P_out = 0.
 class ClosedLoopRCR : public Block
@@ -775,8 +818,8 @@ public:
   void assembleTime(SparseSystem& s, double time) override
   {
     const double tCycle = std::fmod(time, period_);
-    atrialActivation_ = atrialActivation(tCycle);
-    const double ventricular = ventricularElastance(tCycle);
+    atrialActivation_ = wrappingCosine(tCycle, period_, param(TSA), param(TPWAVE));
+    const double ventricular = ventricularFourier(tCycle, period_);
     const double Erv = ventricular * param(ERV_S);
     const double Elv = ventricular * param(ELV_S);
     s.F(eq_[0], var_[V_RA]) = -atrialActivation_ * param(EMAX_RA);
@@ -869,48 +912,6 @@ private:
     VASO_LA
   };
 
-  /// Atrial activation: a cosine pulse of length Tsa·T wrapping around the cycle start.
-  double atrialActivation(double tCycle) const
-  {
-    const double T = period_;
-    const double Tsa = T * param(TSA);
-    const double tpwave = T / param(TPWAVE);
-    if (tCycle <= tpwave)
-    {
-      return 0.5 * (1.0 - std::cos(2.0 * M_PI * (tCycle - tpwave + Tsa) / Tsa));
-    }
-    if (tCycle >= (T - Tsa) + tpwave && tCycle < T)
-    {
-      return 0.5 * (1.0 - std::cos(2.0 * M_PI * (tCycle - tpwave - (T - Tsa)) / Tsa));
-    }
-    return 0.0;
-  }
-
-  /// Normalized ventricular elastance as svZeroDSolver's 25-mode Fourier series.
-  double ventricularElastance(double tCycle) const
-  {
-    static const double modes[25][2] = { { 0.283748803, 0.000000000 },
-      { 0.031830626, -0.374299825 }, { -0.209472400, -0.018127770 },
-      { 0.020520047, 0.073971113 }, { 0.008316883, -0.047249597 },
-      { -0.041677660, 0.003212163 }, { 0.000867323, 0.019441411 },
-      { -0.001675379, -0.005565534 }, { -0.011252277, 0.003401432 },
-      { -0.000414677, 0.008376795 }, { 0.000253749, -0.000071880 },
-      { -0.002584966, 0.001566861 }, { 0.000584752, 0.003143555 },
-      { 0.000028502, -0.000024787 }, { 0.000022961, -0.000007476 },
-      { 0.000018735, -0.000001281 }, { 0.000015573, 0.000001781 },
-      { 0.000013133, 0.000003494 }, { 0.000011199, 0.000004507 },
-      { 0.000009634, 0.000005117 }, { 0.000008343, 0.000005481 },
-      { 0.000007265, 0.000005687 }, { 0.000006354, 0.000005789 },
-      { 0.000005575, 0.000005821 }, { 0.000004903, 0.000005805 } };
-    double elastance = 0.0;
-    for (int i = 0; i < 25; ++i)
-    {
-      const double phase = 2.0 * M_PI * i * tCycle / period_;
-      elastance += modes[i][0] * std::cos(phase) - modes[i][1] * std::sin(phase);
-    }
-    return elastance;
-  }
-
   double period_;
   double atrialActivation_ = 0.0;
   double tricuspid_ = 1.0, pulmonary_ = 1.0, mitral_ = 1.0, aortic_ = 1.0;
@@ -1002,10 +1003,14 @@ public:
     {
       names = { "t_shift", "tau_1", "tau_2", "m1", "m2" };
     }
-    else
+    else if (type_ == "wrapping_cosine")
+    {
+      names = { "Tsa", "tpwave" };
+    }
+    else if (type_ != "fourier")
     {
       throw InputError("Unknown activation_function type '" + type_ + "' for chamber '" +
-        chamber + "' (half_cosine, piecewise_cosine or two_hill)");
+        chamber + "' (half_cosine, piecewise_cosine, two_hill, wrapping_cosine or fourier)");
     }
     for (const auto& [key, value] : input.parameters)
     {
@@ -1028,6 +1033,10 @@ public:
     if (type_ == "two_hill")
     {
       normalizeTwoHill(chamber);
+    }
+    if (type_ == "fourier")
+    {
+      normalizeFourier();
     }
   }
 
@@ -1054,6 +1063,14 @@ public:
         return 0.5 * (1.0 + std::cos(M_PI * relax / values_[3]));
       }
       return 0.0;
+    }
+    if (type_ == "wrapping_cosine")
+    {
+      return wrappingCosine(std::fmod(time, period_), period_, values_[0], values_[1]);
+    }
+    if (type_ == "fourier")
+    {
+      return (ventricularFourier(std::fmod(time, period_), period_) - fourierMin_) / fourierRange_;
     }
     double shifted = std::fmod(std::fmod(time, period_) - values_[0], period_);
     shifted = shifted >= 0.0 ? shifted : shifted + period_;
@@ -1084,10 +1101,28 @@ private:
     twoHillNormalization_ = 1.0 / peak;
   }
 
+  void normalizeFourier()
+  {
+    // Min/max over svZeroDSolver's 10000 samples of the cycle.
+    constexpr int samples = 10000;
+    double low = 1e30;
+    double high = -1e30;
+    for (int k = 0; k < samples; ++k)
+    {
+      const double value = ventricularFourier(k * (period_ / samples), period_);
+      low = std::min(low, value);
+      high = std::max(high, value);
+    }
+    fourierMin_ = low;
+    fourierRange_ = high - low > 0.0 ? high - low : 1.0;
+  }
+
   std::string type_;
   double period_;
   std::vector<double> values_;
   double twoHillNormalization_ = 1.0;
+  double fourierMin_ = 0.0;
+  double fourierRange_ = 1.0;
 };
 
 // Variables of a chamber: inlet/outlet nodes and the internal volume.
@@ -1137,6 +1172,218 @@ public:
 private:
   int emax_, emin_, vrd_, vrs_, inductance_;
   Activation activation_;
+};
+
+/// @brief ChamberElastanceInductorExponential: like ChamberElastanceInductor with active
+/// elastance act(t)·Emax and an exponential passive pressure–volume relation
+///   P_in = act·Emax·(Vc − Vaso) + (1 − act)·Kxp·(exp(Kxv·(Vc − Vaso)) − 1).
+class ChamberElastanceInductorExponential : public Block
+{
+public:
+  ChamberElastanceInductorExponential(
+    const std::string& name, const ParameterReader& p, double period, Activation activation)
+    : Block(name)
+    , emax_(addParameter(p["Emax"], period))
+    , kxp_(addParameter(p["Kxp"], period))
+    , kxv_(addParameter(p["Kxv"], period))
+    , vaso_(addParameter(p["Vaso"], period))
+    , inductance_(addParameter(p["Impedance"], period))
+    , activation_(std::move(activation))
+  {
+  }
+
+  int numberOfEquations() const override { return 3; }
+  std::vector<std::string> internalVariableNames() const override { return { "Vc" }; }
+  bool hasSolutionTerms() const override { return true; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.F(eq_[0], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[P_IN]) = 1.0;
+    s.F(eq_[1], var_[P_OUT]) = -1.0;
+    s.E(eq_[1], var_[Q_OUT]) = -param(inductance_);
+    s.F(eq_[2], var_[Q_IN]) = 1.0;
+    s.F(eq_[2], var_[Q_OUT]) = -1.0;
+    s.E(eq_[2], var_[CHAMBER_VOLUME]) = -1.0;
+  }
+
+  void assembleTime(SparseSystem& s, double time) override
+  {
+    activationValue_ = activation_(time);
+    s.F(eq_[0], var_[CHAMBER_VOLUME]) = -activationValue_ * param(emax_);
+  }
+
+  void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
+  {
+    const double a = activationValue_;
+    const double growth = std::exp(param(kxv_) * (y[var_[CHAMBER_VOLUME]] - param(vaso_)));
+    const double passive = param(kxp_) * (growth - 1.0);
+    s.C(eq_[0]) = a * param(emax_) * param(vaso_) + passive * (a - 1.0);
+    s.dCdy(eq_[0], var_[CHAMBER_VOLUME]) = param(kxp_) * param(kxv_) * growth * (a - 1.0);
+  }
+
+private:
+  int emax_, kxp_, kxv_, vaso_, inductance_;
+  Activation activation_;
+  double activationValue_ = 0.0;
+};
+
+/// @brief BloodVesselRC: pulmonary-style RC, Cp·dP_in/dt + (P_in − P_out)/Rpd − Q_in = 0,
+/// Q_in = Q_out.
+class BloodVesselRC : public Block
+{
+public:
+  BloodVesselRC(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , resistance_(addParameter(p["Rpd"], period))
+    , capacitance_(addParameter(p["Cp"], period))
+  {
+    if (!(param(resistance_) > 0.0))
+    {
+      throw InputError("Parameter 'Rpd' of BloodVesselRC vessel '" + name + "' must be > 0");
+    }
+  }
+
+  int numberOfEquations() const override { return 2; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    const double conductance = 1.0 / param(resistance_);
+    s.E(eq_[0], var_[P_IN]) = param(capacitance_);
+    s.F(eq_[0], var_[P_IN]) = conductance;
+    s.F(eq_[0], var_[Q_IN]) = -1.0;
+    s.F(eq_[0], var_[P_OUT]) = -conductance;
+    s.F(eq_[1], var_[Q_IN]) = 1.0;
+    s.F(eq_[1], var_[Q_OUT]) = -1.0;
+  }
+
+private:
+  int resistance_, capacitance_;
+};
+
+/**
+ * @brief ChamberSphere: spherical thick-walled ventricle with active stress (svZeroDSolver's
+ * block): wall momentum, hyperelastic + viscous passive stress, active stress τ driven by a
+ * tanh systole/diastole activation, volume and flow balance.
+ *
+ * Internal variables: radius (change from radius0), velo, stress, tau, volume.
+ */
+class ChamberSphere : public Block
+{
+public:
+  ChamberSphere(const std::string& name, const ParameterReader& p, double period)
+    : Block(name)
+    , period_(period)
+  {
+    for (const char* parameter : { "rho", "thick0", "radius0", "W1", "W2", "eta", "sigma_max",
+           "alpha_max", "alpha_min", "tsys", "tdias", "steepness" })
+    {
+      addParameter(p[parameter], period);
+    }
+  }
+
+  int numberOfEquations() const override { return 7; }
+  std::vector<std::string> internalVariableNames() const override
+  {
+    return { "radius", "velo", "stress", "tau", "volume" };
+  }
+  bool hasSolutionTerms() const override { return true; }
+
+  void assembleConstant(SparseSystem& s) override
+  {
+    s.E(eq_[0], var_[VELOCITY]) = param(RHO) * param(THICK0);
+    s.F(eq_[1], var_[STRESS]) = -1.0;
+    s.F(eq_[1], var_[TAU]) = 1.0;
+    s.E(eq_[2], var_[VOLUME]) = -1.0;
+    s.E(eq_[3], var_[TAU]) = 1.0;
+    s.E(eq_[4], var_[RADIUS]) = 1.0;
+    s.F(eq_[4], var_[VELOCITY]) = -1.0;
+    s.F(eq_[5], var_[Q_IN]) = 1.0;
+    s.F(eq_[5], var_[Q_OUT]) = -1.0;
+    s.E(eq_[5], var_[VOLUME]) = -1.0;
+    s.F(eq_[6], var_[P_IN]) = 1.0;
+    s.F(eq_[6], var_[P_OUT]) = -1.0;
+  }
+
+  void assembleTime(SparseSystem& s, double time) override
+  {
+    const double tCycle = std::fmod(time, period_);
+    const double systole = 0.5 * (1.0 + std::tanh((tCycle - param(TSYS)) / param(STEEPNESS)));
+    const double diastole = 0.5 * (1.0 - std::tanh((tCycle - param(TDIAS)) / param(STEEPNESS)));
+    const double f = systole * diastole;
+    const double activation = param(ALPHA_MAX) * f + param(ALPHA_MIN) * (1.0 - f);
+    activationMagnitude_ = std::abs(activation);
+    activationPositive_ = std::max(activation, 0.0);
+    s.F(eq_[3], var_[TAU]) = activationMagnitude_;
+  }
+
+  void assembleSolution(
+    SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd& ydot) override
+  {
+    const double W1 = param(W1_);
+    const double W2 = param(W2_);
+    const double eta = param(ETA);
+    const double h0 = param(THICK0);
+    const double r0 = param(RADIUS0);
+    const double velocity = y[var_[VELOCITY]];
+    const double pOut = y[var_[P_OUT]];
+    const double stress = y[var_[STRESS]];
+    const double dr = ydot[var_[RADIUS]];
+    const double r = y[var_[RADIUS]];
+    const double R = r + r0; // current radius
+    const double r0sq = r0 * r0;
+
+    s.C(eq_[0]) = R * (-pOut * R + stress * h0) / r0sq;
+    s.dCdy(eq_[0], var_[P_OUT]) = -R * R / r0sq;
+    s.dCdy(eq_[0], var_[RADIUS]) = (-2.0 * pOut * R + stress * h0) / r0sq;
+    s.dCdy(eq_[0], var_[STRESS]) = h0 * R / r0sq;
+
+    const double r0_12 = std::pow(r0, 12);
+    const double R12 = std::pow(R, 12);
+    s.C(eq_[1]) = 2.0 *
+      (dr * eta * (2.0 * r0_12 + R12) +
+        2.0 * std::pow(R, 5) * (-std::pow(r0, 6) + std::pow(R, 6)) * (W1 * r0sq + W2 * R * R)) /
+      (r0sq * std::pow(R, 11));
+    s.dCdy(eq_[1], var_[RADIUS]) = 24.0 * W1 * std::pow(r0, 6) / std::pow(R, 7) +
+      8.0 * W2 * r / r0sq + 16.0 * W2 * std::pow(r0, 4) / std::pow(R, 5) + 8.0 * W2 / r0 -
+      44.0 * dr * eta * std::pow(r0, 10) / R12 + 2.0 * dr * eta / r0sq;
+    s.dCdydot(eq_[1], var_[RADIUS]) = 2.0 * eta * (2.0 * r0_12 + R12) / (r0sq * std::pow(R, 11));
+
+    s.C(eq_[2]) = 4.0 * M_PI * velocity * R * R;
+    s.dCdy(eq_[2], var_[RADIUS]) = 8.0 * M_PI * velocity * R;
+    s.dCdy(eq_[2], var_[VELOCITY]) = 4.0 * M_PI * R * R;
+
+    s.C(eq_[3]) = -activationPositive_ * param(SIGMA_MAX);
+  }
+
+private:
+  enum Variable
+  {
+    RADIUS = 4,
+    VELOCITY = 5,
+    STRESS = 6,
+    TAU = 7,
+    VOLUME = 8
+  };
+  enum ParameterId
+  {
+    RHO,
+    THICK0,
+    RADIUS0,
+    W1_,
+    W2_,
+    ETA,
+    SIGMA_MAX,
+    ALPHA_MAX,
+    ALPHA_MIN,
+    TSYS,
+    TDIAS,
+    STEEPNESS
+  };
+
+  double period_;
+  double activationMagnitude_ = 0.0;
+  double activationPositive_ = 0.0;
 };
 
 /// @brief LinearElastanceChamber: E(t) = Epass + Emax·φ(t), P_in = E(t)·(Vc − Vrest),
@@ -1258,6 +1505,13 @@ std::unique_ptr<Block> createBlock(const std::string& type, const std::string& n
     return std::make_unique<PiecewiseValve>(name, p, T);
   if (type == "ChamberElastanceInductor")
     return std::make_unique<ChamberElastanceInductor>(name, p, T, chamberActivation());
+  if (type == "ChamberElastanceInductorExponential")
+    return std::make_unique<ChamberElastanceInductorExponential>(
+      name, p, T, chamberActivation());
+  if (type == "BloodVesselRC")
+    return std::make_unique<BloodVesselRC>(name, p, T);
+  if (type == "ChamberSphere")
+    return std::make_unique<ChamberSphere>(name, p, T);
   if (type == "LinearElastanceChamber")
     return std::make_unique<LinearElastanceChamber>(name, p, T, chamberActivation());
   throw InputError("Block type '" + type + "' is catalogued but has no implementation");

@@ -102,6 +102,12 @@ const std::vector<BlockTypeSpec>& blockTypes()
     { "BloodVesselCRL", BlockCategory::Vessel,
       { required("R_poiseuille"), optional("C"), optional("L"),
         optional("stenosis_coefficient") } },
+    { "BloodVesselRC", BlockCategory::Vessel, { required("Rpd"), required("Cp") } },
+    { "ChamberSphere", BlockCategory::Vessel,
+      { required("rho"), required("thick0"), required("radius0"), required("W1", false),
+        required("W2", false), required("eta", false), required("sigma_max", false),
+        required("alpha_max", false), required("alpha_min", false), required("tsys", false),
+        required("tdias", false), required("steepness") } },
     { "NORMAL_JUNCTION", BlockCategory::Junction, {} },
     { "BloodVesselJunction", BlockCategory::Junction,
       { list("R_poiseuille"), list("L"), list("stenosis_coefficient") } },
@@ -143,6 +149,9 @@ const std::vector<BlockTypeSpec>& blockTypes()
     { "ChamberElastanceInductor", BlockCategory::Chamber,
       { required("Emax"), required("Emin"), required("Vrd", false), required("Vrs", false),
         required("Impedance") } },
+    { "ChamberElastanceInductorExponential", BlockCategory::Chamber,
+      { required("Emax"), required("Impedance"), required("Kxp", false), required("Kxv", false),
+        required("Vaso", false) } },
     { "LinearElastanceChamber", BlockCategory::Chamber,
       { required("Emax"), required("Epass"), required("Vrest", false) } },
   };
@@ -177,8 +186,7 @@ const BlockTypeSpec* findBlockType(const std::string& type)
 
 bool isKnownUnsupportedBlockType(const std::string& type)
 {
-  static const std::set<std::string> unsupported = { "ChamberSphere",
-    "ChamberElastanceInductorExponential", "BloodVesselRC", "SimplifiedRCR" };
+  static const std::set<std::string> unsupported = { "SimplifiedRCR" };
   return unsupported.count(type) > 0;
 }
 

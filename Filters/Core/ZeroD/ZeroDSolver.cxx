@@ -86,8 +86,8 @@ double cardiacPeriodOf(const Model& model)
 
 bool isVesselOutput(const std::string& type)
 {
-  return type == "BloodVessel" || type == "BloodVesselCRL" || type == "LinearElastanceChamber" ||
-    type == "PiecewiseValve";
+  return type == "BloodVessel" || type == "BloodVesselCRL" || type == "ChamberSphere" ||
+    type == "LinearElastanceChamber" || type == "PiecewiseValve";
 }
 
 Network buildNetwork(const Model& model, double period)
