@@ -20,6 +20,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkSmartPointer.h"
 
 #include <cmath>
@@ -183,6 +184,43 @@ void fillSurface(const SurfaceMesh& mesh, vtkPolyData* output)
   output->GetCellData()->AddArray(faceIds);
 }
 
+/**
+ * Inside the junction the blended lumen has no closed-form radius: measure the distance from
+ * each junction point to the nearest wall triangle.
+ */
+void measureJunctionRadius(vtkPolyData* surface, vesselmorph::IdealizedCenterline& c)
+{
+  vtkNew<vtkPolyData> wall;
+  wall->SetPoints(surface->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  auto* faces = vtkIntArray::SafeDownCast(surface->GetCellData()->GetArray("ModelFaceID"));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < surface->GetNumberOfCells(); ++cell)
+  {
+    if (faces->GetValue(cell) == 1)
+    {
+      surface->GetCellPoints(cell, ids);
+      polys->InsertNextCell(ids);
+    }
+  }
+  wall->SetPolys(polys);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(wall);
+  locator->BuildLocator();
+  for (size_t i = 0; i < c.points.size(); ++i)
+  {
+    if (c.branchId[i] >= 0)
+    {
+      continue;
+    }
+    double closest[3], distance2;
+    vtkIdType cell;
+    int subId;
+    locator->FindClosestPoint(c.points[i].data(), closest, cell, subId, distance2);
+    c.radius[i] = std::sqrt(distance2);
+  }
+}
+
 void fillCenterline(const vesselmorph::IdealizedCenterline& c, vtkPolyData* output)
 {
   const auto n = static_cast<vtkIdType>(c.points.size());
@@ -255,12 +293,16 @@ int vtkIdealizedVesselSource::RequestData(
   p.resolution = this->Resolution;
   try
   {
-    const auto c = vesselmorph::idealizedCenterline(p);
+    auto c = vesselmorph::idealizedCenterline(p);
     this->UpdateProgress(0.2);
     const SurfaceMesh mesh = p.shape == vesselmorph::VesselShape::Bifurcation
       ? bifurcationSurface(p)
       : vesselmorph::sweptTube(c, p.resolution);
     fillSurface(mesh, surface);
+    if (p.shape == vesselmorph::VesselShape::Bifurcation)
+    {
+      measureJunctionRadius(surface, c);
+    }
     fillCenterline(c, centerline);
   }
   catch (const vesselmorph::InputError& e)

@@ -10,6 +10,4 @@ target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)
 target_compile_options(VesselMorphCore PRIVATE -Wall -Wextra)
 
 # 0D hemodynamics: svZeroDSolver-compatible solver and model builder.
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ZeroD/CMakeLists.txt")
-  add_subdirectory(ZeroD)
-endif ()
+add_subdirectory(ZeroD)

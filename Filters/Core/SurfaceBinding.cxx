@@ -123,7 +123,7 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
     {
       const PlaneFit fit = fitPlane(mesh, triangles);
       const End* end = nearestEnd(ends, fit.center);
-      if (!end || !isPlanar(fit) || std::abs(fit.normal.dot(end->outward)) < 0.7)
+      if (!end || !isPlanar(fit) || std::abs(fit.normal.dot(end->outward)) < 0.5)
       {
         continue;
       }

@@ -38,6 +38,17 @@ void computeArc(Branch& branch)
   }
 }
 
+/** Arc-length weighted mean radius (NaN while unknown). */
+void updateMeanRadius(Branch& branch)
+{
+  double sum = 0.0;
+  for (size_t i = 1; i < branch.points.size(); ++i)
+  {
+    sum += 0.5 * (branch.radius[i - 1] + branch.radius[i]) * (branch.arc[i] - branch.arc[i - 1]);
+  }
+  branch.meanRadius = branch.length() > 0.0 ? sum / branch.length() : branch.radius.front();
+}
+
 /** Fills NaN radii by linear interpolation along the branch (constant beyond the known ends). */
 void fillRadiusGaps(Branch& branch)
 {
@@ -104,6 +115,9 @@ public:
   {
     auto chains = decompose();
     DefaultTolerance = defaultTolerance(chains);
+    // Merge the chain at the inlet first, then always the chain nearest to the tree built so
+    // far (the longest among equals), so pieces separated by small gaps still join up.
+    const Vec3 inlet = Input.points[Input.lines.front().front()];
     std::vector<double> lengths;
     for (const auto& chain : chains)
     {
@@ -114,13 +128,34 @@ public:
       }
       lengths.push_back(length);
     }
-    std::vector<size_t> order(chains.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return lengths[a] > lengths[b]; });
-    for (size_t c : order)
+    std::vector<bool> merged(chains.size(), false);
+    for (size_t step = 0; step < chains.size(); ++step)
     {
-      merge(chains[c]);
+      int next = -1;
+      double nextGap = std::numeric_limits<double>::infinity();
+      for (size_t c = 0; c < chains.size(); ++c)
+      {
+        if (merged[c])
+        {
+          continue;
+        }
+        const Vec3& front = Input.points[chains[c].front()];
+        const Vec3& back = Input.points[chains[c].back()];
+        const double gap = Branches.empty()
+          ? std::min((front - inlet).norm(), (back - inlet).norm())
+          : std::min(closest(front).distance, closest(back).distance);
+        const bool better = gap < nextGap - 1e-12 ||
+          (std::abs(gap - nextGap) <= 1e-12 && lengths[c] > lengths[next]);
+        if (next < 0 || better)
+        {
+          next = static_cast<int>(c);
+          nextGap = gap;
+        }
+      }
+      merged[next] = true;
+      merge(chains[next]);
     }
+    bridgeGaps();
     branches = std::move(Branches);
     nodes = std::move(Nodes);
   }
@@ -387,6 +422,93 @@ private:
     }
   }
 
+  /** Branch-wise connected components of the tree built so far. */
+  std::vector<int> components() const
+  {
+    std::vector<int> component(Nodes.size(), -1);
+    int count = 0;
+    for (size_t start = 0; start < Nodes.size(); ++start)
+    {
+      if (component[start] >= 0)
+      {
+        continue;
+      }
+      std::vector<int> stack{ static_cast<int>(start) };
+      component[start] = count;
+      while (!stack.empty())
+      {
+        const int n = stack.back();
+        stack.pop_back();
+        for (int b : Nodes[n].branches)
+        {
+          for (int m : { Branches[b].startNode, Branches[b].endNode })
+          {
+            if (component[m] < 0)
+            {
+              component[m] = count;
+              stack.push_back(m);
+            }
+          }
+        }
+      }
+      ++count;
+    }
+    return component;
+  }
+
+  /**
+   * Some centerlines (e.g. reconstructed from angiography) leave gaps of a few point spacings
+   * between a parent's end and its daughters' starts: join each island to the inlet's part
+   * through its node nearest to it, when that gap is small.
+   */
+  void bridgeGaps()
+  {
+    while (true)
+    {
+      const auto component = components();
+      const int main = component[0];
+      int bestNode = -1;
+      Hit bestHit;
+      for (size_t n = 0; n < Nodes.size(); ++n)
+      {
+        if (component[n] == main)
+        {
+          continue;
+        }
+        Hit hit;
+        for (size_t b = 0; b < Branches.size(); ++b)
+        {
+          if (component[Branches[b].startNode] != main)
+          {
+            continue;
+          }
+          const auto& pts = Branches[b].points;
+          for (size_t i = 0; i + 1 < pts.size(); ++i)
+          {
+            double t;
+            const double d = std::sqrt(segmentDistance2(pts[i], pts[i + 1], Nodes[n].position, t));
+            if (d < hit.distance)
+            {
+              hit = { static_cast<int>(b), static_cast<int>(i), t, d, pts[i] + t * (pts[i + 1] - pts[i]) };
+            }
+          }
+        }
+        if (hit.distance < bestHit.distance)
+        {
+          bestHit = hit;
+          bestNode = static_cast<int>(n);
+        }
+      }
+      if (bestNode < 0 || bestHit.distance > 2.5 * DefaultTolerance)
+      {
+        return; // connected, or too far apart to guess: reported when the tree is finalized
+      }
+      const int node = attach(bestHit, DefaultTolerance);
+      const double r0 = Branches[bestHit.branch].radius[bestHit.segment];
+      addBranch({ Nodes[node].position, Nodes[bestNode].position }, { r0, r0 }, node, bestNode);
+    }
+  }
+
   const CenterlineInput& Input;
   const TreeOptions& Options;
   double DefaultTolerance = 0.0;
@@ -583,6 +705,7 @@ void VesselTree::finalize(const CenterlineInput& input, const TreeOptions& optio
   {
     computeArc(branch);
     fillRadiusGaps(branch);
+    updateMeanRadius(branch);
   }
   rebuildSearch();
   InputLocations.clear();
@@ -718,11 +841,9 @@ Vec3 VesselTree::tangent(int b, double s) const
   // A central difference over about one radius smooths the kinks of polyline centerlines; the
   // window narrows toward the ends so that end tangents stay accurate on curved vessels.
   const double L = Branches[b].length();
-  double r = radius(b, s);
-  if (!std::isfinite(r))
-  {
-    r = 0.05 * L; // radius not known yet
-  }
+  // The branch's mean radius: radii often shrink to a few voxels at the ends of image-based
+  // centerlines, where a local radius would make the window too small and the tangent noisy.
+  const double r = std::isfinite(Branches[b].meanRadius) ? Branches[b].meanRadius : 0.05 * L;
   const double h = std::clamp(std::min(s, L - s), 0.1 * r, 0.5 * r);
   const double lo = std::max(0.0, s - h), hi = std::min(L, s + h);
   Vec3 d = position(b, hi) - position(b, lo);
@@ -757,6 +878,7 @@ void VesselTree::setBranchRadius(int b, const std::vector<double>& radius)
     all = all && std::all_of(br.radius.begin(), br.radius.end(), [](double r) { return std::isfinite(r); });
   }
   RadiusKnown = all;
+  updateMeanRadius(branch);
   rebuildSearch();
 }
 
@@ -787,14 +909,8 @@ void VesselTree::buildControlPoints(const TreeOptions& options)
     const int b = static_cast<int>(bi);
     const Branch& branch = Branches[b];
     const double L = branch.length();
-    double meanRadius = 0.0;
-    for (double r : branch.radius)
-    {
-      meanRadius += r;
-    }
-    meanRadius /= branch.radius.size();
     double spacing = options.absoluteSpacing > 0.0 ? options.absoluteSpacing
-                                                   : options.controlPointSpacing * meanRadius;
+                                                   : options.controlPointSpacing * branch.meanRadius;
     if (!std::isfinite(spacing) || spacing <= 0.0)
     {
       spacing = L / 8.0;

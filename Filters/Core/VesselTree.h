@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -67,6 +68,7 @@ struct Branch
   std::vector<Vec3> points;
   std::vector<double> radius; // per point; NaN where unknown
   std::vector<double> arc;    // arc length from the start
+  double meanRadius = std::numeric_limits<double>::quiet_NaN();
   double length() const { return arc.empty() ? 0.0 : arc.back(); }
 };
 

@@ -1,0 +1,24 @@
+# pvpython tests: each script loads the plugin from PV_PLUGIN_PATH and exits 0 (pass),
+# 1 (fail) or 125 (skipped: shared data absent).
+set(python_tests
+  TestReparseSafeReaders
+  TestIdealizedVessel
+  TestVesselModelRealData
+  TestRenderIdealizedVessel)
+
+foreach (test IN LISTS python_tests)
+  add_test(NAME "Python.${test}"
+    COMMAND ParaView::pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+  set_tests_properties("Python.${test}" PROPERTIES
+    SKIP_RETURN_CODE 125
+    TIMEOUT 300
+    ENVIRONMENT
+      "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:VesselMorph>;PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};VESSELMORPH_SHARED_DATA=${VESSELMORPH_SHARED_DATA};VESSELMORPH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary;VESSELMORPH_BASELINES=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
+endforeach ()
+
+# The same checks in the batch application (pvbatch), which also loads the plugin from PV_PLUGIN_PATH.
+add_test(NAME Batch.TestIdealizedVessel
+  COMMAND ParaView::pvbatch --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestIdealizedVessel.py")
+get_test_property(Python.TestIdealizedVessel ENVIRONMENT python_test_environment)
+set_tests_properties(Batch.TestIdealizedVessel PROPERTIES
+  TIMEOUT 300 SKIP_RETURN_CODE 125 ENVIRONMENT "${python_test_environment}")
