@@ -13,6 +13,7 @@ namespace vesselmorph::zerod
 
 Parameter::Parameter(const ParameterValue& input, double cardiacPeriod)
   : period_(cardiacPeriod)
+  , periodic_(input.periodic)
 {
   values_ = input.values;
   if (values_.size() > 1 && input.isTimeSeries())
@@ -30,7 +31,9 @@ double Parameter::evaluate(double time) const
   {
     return values_.front();
   }
-  const double t = times_.front() + std::fmod(time - times_.front(), period_);
+  const double t = periodic_
+    ? times_.front() + std::fmod(time - times_.front(), period_)
+    : std::clamp(time, times_.front(), times_.back());
   auto upper = std::lower_bound(times_.begin(), times_.end(), t);
   size_t k = std::min<size_t>(upper - times_.begin(), times_.size() - 1);
   if (times_[k] == t)
@@ -972,7 +975,7 @@ public:
   /// Newton path, and matching svZeroDSolver's results needs its exact iteration.
   void assembleSolution(SparseSystem& s, const Eigen::VectorXd& y, const Eigen::VectorXd&) override
   {
-    s.C(eq_[2]) = -param(cim_) * intramyocardialScaling_ * y[ventricle_];
+    s.C(eq_[2]) = -param(cim_) * (intramyocardialScaling_ * y[ventricle_]);
   }
 
 private:

@@ -36,6 +36,7 @@ private:
   std::vector<double> times_;
   std::vector<double> values_;
   double period_;
+  bool periodic_;
   double mean_;
   bool steady_ = false;
   std::optional<double> steadyOverride_;

@@ -479,12 +479,48 @@ void readInitialCondition(const json& input, Model& model)
   }
 }
 
+/// external_solver_coupling_blocks: boundary-condition blocks attached to another block.
+void readCouplingBlocks(const json& input, Model& model)
+{
+  if (!input.contains("external_solver_coupling_blocks"))
+  {
+    return;
+  }
+  const json& blocks = arrayMember(input, "external_solver_coupling_blocks", "the input");
+  std::vector<BoundaryCondition> coupling;
+  for (size_t i = 0; i < blocks.size(); ++i)
+  {
+    const json& entry = blocks[i];
+    BoundaryCondition bc;
+    bc.name = entryName(entry, "name", "external_solver_coupling_blocks", i);
+    const std::string where = "coupling block '" + bc.name + "'";
+    bc.type = stringMember(entry, "type", where);
+    const BlockTypeSpec& spec =
+      requireBlockType(bc.type, BlockCategory::BoundaryCondition, bc.name);
+    bc.parameters = readParameters(member(entry, "values", where), spec, bc.type + " " + where);
+    if (entry.contains("periodic") && !toBoolean(entry["periodic"], "periodic", where))
+    {
+      for (auto& [key, value] : bc.parameters)
+      {
+        value.periodic = false;
+      }
+    }
+    bc.coupledBlock = stringMember(entry, "connected_block", where);
+    const std::string location = stringMember(entry, "location", where);
+    if (location != "inlet" && location != "outlet")
+    {
+      throw InputError("Key 'location' in " + where + " must be \"inlet\" or \"outlet\"");
+    }
+    bc.coupledAtInlet = location == "inlet";
+    coupling.push_back(std::move(bc));
+  }
+  // svZeroDSolver creates coupling blocks before the boundary conditions.
+  model.boundaryConditions.insert(
+    model.boundaryConditions.begin(), coupling.begin(), coupling.end());
+}
+
 void readClosedLoop(const json& input, Model& model)
 {
-  if (input.contains("external_solver_coupling_blocks"))
-  {
-    throw UnsupportedFeatureError("external_solver_coupling_blocks are not supported");
-  }
   if (!input.contains("closed_loop_blocks"))
   {
     return;
@@ -531,6 +567,7 @@ Model parseModel(const json& input)
   readClosedLoop(input, model);
   readVessels(input, model, vesselNamesById);
   readBoundaryConditions(input, model);
+  readCouplingBlocks(input, model);
   readJunctions(input, model, vesselNamesById);
   readValves(input, model);
   readChambers(input, model);

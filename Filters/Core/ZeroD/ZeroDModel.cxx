@@ -32,34 +32,51 @@ Junction Junction::normal(
   return junction;
 }
 
+namespace
+{
+
+BoundaryCondition makeBoundaryCondition(
+  const std::string& name, const std::string& type, ParameterMap parameters)
+{
+  BoundaryCondition bc;
+  bc.name = name;
+  bc.type = type;
+  bc.parameters = std::move(parameters);
+  return bc;
+}
+
+} // namespace
+
 BoundaryCondition BoundaryCondition::flow(
   const std::string& name, std::vector<double> times, std::vector<double> flows)
 {
-  return { name, "FLOW", { { "Q", ParameterValue(std::move(times), std::move(flows)) } } };
+  return makeBoundaryCondition(
+    name, "FLOW", { { "Q", ParameterValue(std::move(times), std::move(flows)) } });
 }
 
 BoundaryCondition BoundaryCondition::steadyFlow(const std::string& name, double flow)
 {
-  return { name, "FLOW", { { "Q", flow } } };
+  return makeBoundaryCondition(name, "FLOW", { { "Q", flow } });
 }
 
 BoundaryCondition BoundaryCondition::pressure(const std::string& name, double pressure)
 {
-  return { name, "PRESSURE", { { "P", pressure } } };
+  return makeBoundaryCondition(name, "PRESSURE", { { "P", pressure } });
 }
 
 BoundaryCondition BoundaryCondition::resistance(
   const std::string& name, double resistance, double distalPressure)
 {
-  return { name, "RESISTANCE", { { "R", resistance }, { "Pd", distalPressure } } };
+  return makeBoundaryCondition(
+    name, "RESISTANCE", { { "R", resistance }, { "Pd", distalPressure } });
 }
 
 BoundaryCondition BoundaryCondition::rcr(const std::string& name, double proximalResistance,
   double capacitance, double distalResistance, double distalPressure)
 {
-  return { name, "RCR",
+  return makeBoundaryCondition(name, "RCR",
     { { "Rp", proximalResistance }, { "C", capacitance }, { "Rd", distalResistance },
-      { "Pd", distalPressure } } };
+      { "Pd", distalPressure } });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -340,7 +357,7 @@ void checkBlock(BlockCategory category, const std::string& type, const std::stri
       throw InputError("Unknown parameter '" + key + "' in " + where);
     }
     checkParameterValue(*parameter, value, where);
-    if (value.isTimeSeries() && value.values.size() > 1)
+    if (value.isTimeSeries() && value.values.size() > 1 && value.periodic)
     {
       periods.add(value.times.back() - value.times.front(),
         "time series '" + key + "' of " + where);
@@ -481,6 +498,21 @@ void validateModel(const Model& model)
       throw InputError(referrer + " refers to unknown block '" + name + "'");
     }
   };
+  for (const auto& bc : model.boundaryConditions)
+  {
+    if (bc.coupledBlock == "ClosedLoopHeartAndPulmonary")
+    {
+      if (!model.closedLoopHeart || bc.coupledAtInlet)
+      {
+        throw InputError("Coupling block '" + bc.name +
+          "' can only attach to the outlet of a ClosedLoopHeartAndPulmonary block");
+      }
+    }
+    else if (!bc.coupledBlock.empty())
+    {
+      requireBlock(bc.coupledBlock, "Coupling block '" + bc.name + "'");
+    }
+  }
   for (const auto& vessel : model.vessels)
   {
     if (!vessel.inletBoundary.empty())

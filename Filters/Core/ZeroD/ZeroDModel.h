@@ -36,6 +36,8 @@ struct ParameterValue
 {
   std::vector<double> values;
   std::vector<double> times;
+  /// Time series repeat with their period; a non-periodic one holds its end values outside.
+  bool periodic = true;
 
   ParameterValue() = default;
   ParameterValue(double constant)
@@ -96,6 +98,10 @@ struct BoundaryCondition
   ParameterMap parameters;
   /// ClosedLoopRCR only: the outlet returns to the closed-loop heart's inlet junction.
   bool closedLoopOutlet = false;
+  /// svZeroDSolver `external_solver_coupling_blocks` entry: the block this one is attached
+  /// to ("ClosedLoopHeartAndPulmonary" for the heart), upstream of it if `coupledAtInlet`.
+  std::string coupledBlock;
+  bool coupledAtInlet = true;
 
   /// Prescribed flow Q(t), periodic; one value gives a steady flow.
   static BoundaryCondition flow(

@@ -145,6 +145,15 @@ Network buildNetwork(const Model& model, double period)
     if (!vessel.outletBoundary.empty())
       connections.emplace_back(vessel.name, vessel.outletBoundary);
   }
+  for (const auto& bc : model.boundaryConditions)
+  {
+    if (bc.coupledBlock.empty() || bc.coupledBlock == "ClosedLoopHeartAndPulmonary")
+      continue; // the heart's outlet_blocks connect the latter
+    if (bc.coupledAtInlet)
+      connections.emplace_back(bc.name, bc.coupledBlock);
+    else
+      connections.emplace_back(bc.coupledBlock, bc.name);
+  }
   for (const auto& junction : model.junctions)
   {
     for (const auto& inlet : junction.inlets)
@@ -396,7 +405,9 @@ private:
       block->assembleConstant(system_);
       block->assembleTime(system_, 0.0);
     }
-    for (Block* block : net_.nonlinearBlocks)
+    // All blocks, also linear ones: their (zero) solution entries belong to svZeroDSolver's
+    // pattern, so the LU sees the same structure as svZeroDSolver's.
+    for (auto& block : net_.blocks)
     {
       block->assembleSolution(system_, y, y);
     }

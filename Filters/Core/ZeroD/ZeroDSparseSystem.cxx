@@ -38,11 +38,6 @@ double& SparseSystem::entry(std::vector<double>& values, int row, int col)
 
 void SparseSystem::finishPattern()
 {
-  // Diagonal entries keep the pattern structurally square for the LU even if unused.
-  for (int i = 0; i < size_; ++i)
-  {
-    recorded_.emplace_back(i, i, 0.0);
-  }
   jacobian_.setFromTriplets(recorded_.begin(), recorded_.end());
   jacobian_.makeCompressed();
   recorded_.clear();
@@ -60,16 +55,22 @@ void SparseSystem::finishPattern()
 void SparseSystem::residual(
   const Eigen::VectorXd& y, const Eigen::VectorXd& ydot, Eigen::VectorXd& out) const
 {
+  // Same operation order as svZeroDSolver (−c, then −E·ẏ, then −F·y) for identical rounding.
   out = -c_;
   const int* outer = jacobian_.outerIndexPtr();
   const int* inner = jacobian_.innerIndexPtr();
   for (int col = 0; col < size_; ++col)
   {
-    const double yCol = y[col];
-    const double ydotCol = ydot[col];
     for (int k = outer[col]; k < outer[col + 1]; ++k)
     {
-      out[inner[k]] -= e_[k] * ydotCol + f_[k] * yCol;
+      out[inner[k]] -= e_[k] * ydot[col];
+    }
+  }
+  for (int col = 0; col < size_; ++col)
+  {
+    for (int k = outer[col]; k < outer[col + 1]; ++k)
+    {
+      out[inner[k]] -= f_[k] * y[col];
     }
   }
 }
