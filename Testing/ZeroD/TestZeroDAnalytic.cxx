@@ -1,10 +1,13 @@
 // Analytic checks of the 0D solver on models built in C++.
 
+#include "ZeroDJson.h"
 #include "ZeroDSolver.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 
 using namespace vesselmorph::zerod;
 
@@ -146,4 +149,36 @@ TEST(ZeroDAnalytic, OutputsLastCycleStartingAtZeroByDefault)
   // Generalized-α enforces the inflow at t + alpha_f·dt, so the node value is close, not exact.
   EXPECT_NEAR(result.y(result.findVessel("vessel")->flowIn, 2), 2.0, 1e-3);
   EXPECT_EQ(result.simulatedCycles, 3);
+}
+
+TEST(ZeroDAnalytic, PatientModelsConserveMass)
+{
+  // VMR models (svZeroDSolver's tests/cases/vmr): the mean inflow leaves through the outlets.
+  const char* fromEnvironment = std::getenv("VESSELMORPH_SHARED_DATA");
+  const std::string shared =
+    fromEnvironment && *fromEnvironment ? fromEnvironment : VESSELMORPH_SHARED_DATA;
+  const std::string directory = shared + "/svzerod/vmr/";
+  if (!std::ifstream(directory + "0104_0001_calibrate_from_0d.json"))
+  {
+    GTEST_SKIP() << "VMR models not found in " << directory;
+  }
+  for (const char* name : { "0080_0001", "0104_0001", "0140_2001" })
+  {
+    const Model model = readModelFile(directory + name + "_optimal_from_0d.json");
+    const Result result = solve(model);
+    double inflow = 0.0;
+    double outflow = 0.0;
+    for (const auto& vessel : model.vessels)
+    {
+      const auto* variables = result.findVessel(vessel.name);
+      ASSERT_NE(variables, nullptr);
+      if (!vessel.inletBoundary.empty())
+        inflow += result.y.row(variables->flowIn).mean();
+      if (!vessel.outletBoundary.empty())
+        outflow += result.y.row(variables->flowOut).mean();
+    }
+    EXPECT_GT(inflow, 0.0) << name;
+    // Capacitances store volume within a cycle; over a periodic cycle the means nearly agree.
+    EXPECT_NEAR(outflow, inflow, 0.02 * inflow) << name;
+  }
 }

@@ -1,7 +1,6 @@
 // Runs every svZeroDSolver test case in shared/data/svzerod/cases and compares with
 // svZeroDSolver's own results using its rule |y − y_ref| ≤ 1e-7 + 1e-7·|y_ref|.
 
-#include "ZeroDBlockTypes.h"
 #include "ZeroDJson.h"
 #include "ZeroDSolver.h"
 

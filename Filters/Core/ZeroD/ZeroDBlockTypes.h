@@ -38,7 +38,7 @@ struct ParameterSpec
   ParameterKind kind = ParameterKind::Scalar;
   bool optional = false;
   double defaultValue = 0.0;
-  bool nonNegative = false; ///< resistances, capacitances, inductances, stenosis coefficients
+  bool nonNegative = false; ///< resistances, capacitances, inductances
 };
 
 /// @brief A block type and its parameters.
@@ -59,12 +59,5 @@ bool isKnownUnsupportedBlockType(const std::string& type);
 
 /// Human-readable category name ("boundary condition", "vessel", ...).
 std::string categoryName(BlockCategory category);
-
-/// @brief Raised for valid svZeroDSolver input using a block or feature not implemented here.
-class UnsupportedFeatureError : public InputError
-{
-public:
-  using InputError::InputError;
-};
 
 } // namespace vesselmorph::zerod

@@ -113,12 +113,14 @@ ParameterSpec text(const std::string& name, bool isOptional)
 const std::vector<BlockTypeSpec>& blockTypes()
 {
   static const std::vector<BlockTypeSpec> types = {
+    // Stenosis coefficients may be negative: svZeroDSolver's calibration fits them freely
+    // (its calibrated VMR models contain small negative values).
     { "BloodVessel", BlockCategory::Vessel,
       { required("R_poiseuille"), optional("C"), optional("L"),
-        optional("stenosis_coefficient") } },
+        optional("stenosis_coefficient", false) } },
     { "BloodVesselCRL", BlockCategory::Vessel,
       { required("R_poiseuille"), optional("C"), optional("L"),
-        optional("stenosis_coefficient") } },
+        optional("stenosis_coefficient", false) } },
     { "BloodVesselRC", BlockCategory::Vessel, { required("Rpd"), required("Cp") } },
     { "ChamberSphere", BlockCategory::Vessel,
       { required("rho"), required("thick0"), required("radius0"), required("W1", false),
@@ -127,7 +129,8 @@ const std::vector<BlockTypeSpec>& blockTypes()
         required("tdias", false), required("steepness") } },
     { "NORMAL_JUNCTION", BlockCategory::Junction, {} },
     { "BloodVesselJunction", BlockCategory::Junction,
-      { list("R_poiseuille"), list("L"), list("stenosis_coefficient") } },
+      { list("R_poiseuille"), list("L"),
+        { "stenosis_coefficient", ParameterKind::List, false, 0.0, false } } },
     { "resistive_junction", BlockCategory::Junction, { list("R") } },
     { "FLOW", BlockCategory::BoundaryCondition, { series("Q") } },
     { "PRESSURE", BlockCategory::BoundaryCondition, { series("P") } },
@@ -267,7 +270,7 @@ void checkParameterValue(
     if (spec.nonNegative && v < 0.0)
     {
       throw InputError("Negative value " + formatNumber(v) + " for " + key +
-        " (resistances, capacitances, inductances and stenosis coefficients must be >= 0)");
+        " (resistances, capacitances and inductances must be >= 0)");
     }
   }
   if (spec.kind == ParameterKind::Scalar && (value.values.size() != 1 || value.isTimeSeries()))

@@ -19,6 +19,13 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// @brief Valid svZeroDSolver input using a block or feature this solver does not implement.
+class UnsupportedFeatureError : public InputError
+{
+public:
+  using InputError::InputError;
+};
+
 /// @brief The solve failed (singular system, Newton iterations did not converge).
 class SolverError : public std::runtime_error
 {
