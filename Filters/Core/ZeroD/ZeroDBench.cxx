@@ -1,5 +1,6 @@
 // vesselmorph-zerod-bench: solve times of the 0D solver on a patient model (VMR 0080_0001,
-// 215 vessels) and on a generated 20-vessel tree over two cardiac cycles.
+// 215 vessels, 3 cycles of 705 points) and on a generated 20-vessel tree over two cardiac
+// cycles of 1000 points. Model reading is outside the timed loop.
 
 #include "ZeroDJson.h"
 #include "ZeroDSolver.h"
@@ -22,9 +23,11 @@ std::string sharedData()
   return fromEnvironment && *fromEnvironment ? fromEnvironment : VESSELMORPH_SHARED_DATA;
 }
 
-void patientModel(benchmark::State& state)
+/// Solves VMR 0080_0001 (215 vessels, 94 resistance outlets): `file` is "calibrate" (linear,
+/// the input of svZeroDSolver's calibration) or "optimal" (calibrated, with stenosis terms).
+void patientModel(benchmark::State& state, const std::string& file)
 {
-  const std::string path = sharedData() + "/svzerod/vmr/0080_0001_calibrate_from_0d.json";
+  const std::string path = sharedData() + "/svzerod/vmr/0080_0001_" + file + "_from_0d.json";
   if (!std::filesystem::exists(path))
   {
     state.SkipWithError(("missing " + path).c_str());
@@ -95,6 +98,13 @@ void twentyVesselTree(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(patientModel)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK_CAPTURE(patientModel, calibrate, std::string("calibrate"))
+  ->Unit(benchmark::kMillisecond)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly();
+BENCHMARK_CAPTURE(patientModel, optimal, std::string("optimal"))
+  ->Unit(benchmark::kMillisecond)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly();
 BENCHMARK(twentyVesselTree)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK_MAIN();

@@ -90,6 +90,88 @@ bool isVesselOutput(const std::string& type)
     type == "LinearElastanceChamber" || type == "PiecewiseValve";
 }
 
+/// (upstream, downstream) block pairs in svZeroDSolver's order; each becomes a node.
+std::vector<std::pair<std::string, std::string>> listConnections(const Model& model)
+{
+  std::vector<std::pair<std::string, std::string>> connections;
+  for (const auto& vessel : model.vessels)
+  {
+    if (!vessel.inletBoundary.empty())
+      connections.emplace_back(vessel.inletBoundary, vessel.name);
+    if (!vessel.outletBoundary.empty())
+      connections.emplace_back(vessel.name, vessel.outletBoundary);
+  }
+  for (const auto& bc : model.boundaryConditions)
+  {
+    if (bc.coupledBlock.empty() || bc.coupledBlock == "ClosedLoopHeartAndPulmonary")
+      continue; // the heart's outlet_blocks connect the latter
+    if (bc.coupledAtInlet)
+      connections.emplace_back(bc.name, bc.coupledBlock);
+    else
+      connections.emplace_back(bc.coupledBlock, bc.name);
+  }
+  for (const auto& junction : model.junctions)
+  {
+    for (const auto& inlet : junction.inlets)
+      connections.emplace_back(inlet, junction.name);
+    for (const auto& outlet : junction.outlets)
+      connections.emplace_back(junction.name, outlet);
+  }
+  if (model.closedLoopHeart)
+  {
+    connections.emplace_back("J_heart_inlet", "CLH");
+    for (const auto& bc : model.boundaryConditions)
+    {
+      const bool returnsToHeart = bc.type == "ClosedLoopRCR" ? bc.closedLoopOutlet
+                                                             : bc.type.rfind("ClosedLoop", 0) == 0;
+      if (returnsToHeart)
+        connections.emplace_back(bc.name, "J_heart_inlet");
+    }
+    connections.emplace_back("CLH", "J_heart_outlet");
+    for (const auto& outlet : model.closedLoopHeart->outletBlocks)
+      connections.emplace_back("J_heart_outlet", outlet);
+  }
+  for (const auto& valve : model.valves)
+  {
+    connections.emplace_back(valve.upstream, valve.name);
+    connections.emplace_back(valve.name, valve.downstream);
+  }
+  return connections;
+}
+
+/// Every block needs the connections its equations assume.
+void checkConnectivity(
+  const Model& model, const Network& net, const std::vector<std::string>& types)
+{
+  for (size_t b = 0; b < net.blocks.size(); ++b)
+  {
+    const Block& block = *net.blocks[b];
+    const size_t ins = block.inletNodes.size();
+    const size_t outs = block.outletNodes.size();
+    const std::string& type = types[b];
+    const bool isJunction = type == "NORMAL_JUNCTION" || type == "BloodVesselJunction" ||
+      type == "resistive_junction";
+    const bool isTerminal = b >= model.vessels.size() &&
+      b < model.vessels.size() + model.boundaryConditions.size() &&
+      type.rfind("ClosedLoop", 0) != 0;
+    if (isTerminal && ins + outs != 1)
+    {
+      throw InputError("Boundary condition '" + block.name() + "' is connected to " +
+        std::to_string(ins + outs) + " blocks; it needs exactly one");
+    }
+    if (isJunction && (ins == 0 || outs == 0))
+    {
+      throw InputError("Junction '" + block.name() + "' needs at least one inlet and one outlet");
+    }
+    if (!isTerminal && !isJunction && (ins != 1 || outs != 1))
+    {
+      throw InputError("Block '" + block.name() + "' has " + std::to_string(ins) +
+        " inlet and " + std::to_string(outs) +
+        " outlet connections; it needs exactly one of each (boundary condition or junction)");
+    }
+  }
+}
+
 Network buildNetwork(const Model& model, double period)
 {
   Network net;
@@ -136,50 +218,7 @@ Network buildNetwork(const Model& model, double period)
     add(chamber.type, chamber.name, chamber.parameters, chamber.activation);
   }
 
-  // Connections in svZeroDSolver's order; each becomes a node with a flow and a pressure.
-  std::vector<std::pair<std::string, std::string>> connections;
-  for (const auto& vessel : model.vessels)
-  {
-    if (!vessel.inletBoundary.empty())
-      connections.emplace_back(vessel.inletBoundary, vessel.name);
-    if (!vessel.outletBoundary.empty())
-      connections.emplace_back(vessel.name, vessel.outletBoundary);
-  }
-  for (const auto& bc : model.boundaryConditions)
-  {
-    if (bc.coupledBlock.empty() || bc.coupledBlock == "ClosedLoopHeartAndPulmonary")
-      continue; // the heart's outlet_blocks connect the latter
-    if (bc.coupledAtInlet)
-      connections.emplace_back(bc.name, bc.coupledBlock);
-    else
-      connections.emplace_back(bc.coupledBlock, bc.name);
-  }
-  for (const auto& junction : model.junctions)
-  {
-    for (const auto& inlet : junction.inlets)
-      connections.emplace_back(inlet, junction.name);
-    for (const auto& outlet : junction.outlets)
-      connections.emplace_back(junction.name, outlet);
-  }
-  if (model.closedLoopHeart)
-  {
-    connections.emplace_back("J_heart_inlet", "CLH");
-    for (const auto& bc : model.boundaryConditions)
-    {
-      const bool returnsToHeart = bc.type == "ClosedLoopRCR" ? bc.closedLoopOutlet
-                                                             : bc.type.rfind("ClosedLoop", 0) == 0;
-      if (returnsToHeart)
-        connections.emplace_back(bc.name, "J_heart_inlet");
-    }
-    connections.emplace_back("CLH", "J_heart_outlet");
-    for (const auto& outlet : model.closedLoopHeart->outletBlocks)
-      connections.emplace_back("J_heart_outlet", outlet);
-  }
-  for (const auto& valve : model.valves)
-  {
-    connections.emplace_back(valve.upstream, valve.name);
-    connections.emplace_back(valve.name, valve.downstream);
-  }
+  const auto connections = listConnections(model);
   for (size_t n = 0; n < connections.size(); ++n)
   {
     const auto& [upstream, downstream] = connections[n];
@@ -191,34 +230,7 @@ Network buildNetwork(const Model& model, double period)
   auto flowOf = [](int node) { return 2 * node; };
   auto pressureOf = [](int node) { return 2 * node + 1; };
 
-  // Every block needs the connections its equations assume.
-  for (size_t b = 0; b < net.blocks.size(); ++b)
-  {
-    const Block& block = *net.blocks[b];
-    const size_t ins = block.inletNodes.size();
-    const size_t outs = block.outletNodes.size();
-    const std::string& type = types[b];
-    const bool isJunction = type == "NORMAL_JUNCTION" || type == "BloodVesselJunction" ||
-      type == "resistive_junction";
-    const bool isTerminal = b >= model.vessels.size() &&
-      b < model.vessels.size() + model.boundaryConditions.size() &&
-      type.rfind("ClosedLoop", 0) != 0;
-    if (isTerminal && ins + outs != 1)
-    {
-      throw InputError("Boundary condition '" + block.name() + "' is connected to " +
-        std::to_string(ins + outs) + " blocks; it needs exactly one");
-    }
-    if (isJunction && (ins == 0 || outs == 0))
-    {
-      throw InputError("Junction '" + block.name() + "' needs at least one inlet and one outlet");
-    }
-    if (!isTerminal && !isJunction && (ins != 1 || outs != 1))
-    {
-      throw InputError("Block '" + block.name() + "' has " + std::to_string(ins) +
-        " inlet and " + std::to_string(outs) +
-        " outlet connections; it needs exactly one of each (boundary condition or junction)");
-    }
-  }
+  checkConnectivity(model, net, types);
 
   int equations = 0;
   for (size_t b = 0; b < net.blocks.size(); ++b)
