@@ -3,6 +3,9 @@ add_library(VesselMorphZeroD STATIC
   ZeroDModel.cxx
   ZeroDJson.cxx
   ZeroDBlocks.cxx
+  ZeroDVesselBlocks.cxx
+  ZeroDBoundaryBlocks.cxx
+  ZeroDHeartBlocks.cxx
   ZeroDSparseSystem.cxx
   ZeroDSolver.cxx
   ZeroDCsv.cxx)
