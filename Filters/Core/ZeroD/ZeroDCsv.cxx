@@ -1,6 +1,6 @@
 #include "ZeroDCsv.h"
 
-#include <iomanip>
+#include <charconv>
 
 namespace vesselmorph::zerod
 {
@@ -8,33 +8,48 @@ namespace vesselmorph::zerod
 namespace
 {
 
-/// Writes ",v" for each variable at one time column, or its mean over all columns.
-void writeValues(std::ostream& out, const Eigen::MatrixXd& values, const std::vector<int>& rows,
+/// Appends ",value" in svZeroDSolver's format (scientific, 16 digits after the point);
+/// std::to_chars gives the same text as iostream's std::scientific, several times faster.
+void appendNumber(std::string& line, double value)
+{
+  char buffer[32];
+  const auto end = std::to_chars(
+    buffer, buffer + sizeof(buffer), value, std::chars_format::scientific, 16).ptr;
+  line.push_back(',');
+  line.append(buffer, end);
+}
+
+void appendValues(std::string& line, const Eigen::MatrixXd& values, const std::vector<int>& rows,
   int column, bool mean)
 {
   for (int row : rows)
   {
-    out << ',' << (mean ? values.row(row).mean() : values(row, column));
+    appendNumber(line, mean ? values.row(row).mean() : values(row, column));
   }
 }
 
 void writeRows(std::ostream& out, const Result& result, const std::string& name,
-  const std::vector<int>& rows)
+  const std::vector<int>& rows, std::string& line)
 {
   const int columns = result.meanOnly ? 1 : static_cast<int>(result.times.size());
   for (int j = 0; j < columns; ++j)
   {
-    out << name << ',';
-    if (!result.meanOnly)
+    line.assign(name);
+    if (result.meanOnly)
     {
-      out << result.times[j];
+      line.push_back(',');
     }
-    writeValues(out, result.y, rows, j, result.meanOnly);
+    else
+    {
+      appendNumber(line, result.times[j]);
+    }
+    appendValues(line, result.y, rows, j, result.meanOnly);
     if (result.derivative)
     {
-      writeValues(out, result.ydot, rows, j, result.meanOnly);
+      appendValues(line, result.ydot, rows, j, result.meanOnly);
     }
-    out << '\n';
+    line.push_back('\n');
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
 }
 
@@ -42,15 +57,13 @@ void writeRows(std::ostream& out, const Result& result, const std::string& name,
 
 void writeCsv(const Result& result, std::ostream& out)
 {
-  const auto flags = out.flags();
-  const auto precision = out.precision();
-  out << std::scientific << std::setprecision(16);
+  std::string line;
   if (result.variableBased)
   {
     out << (result.derivative ? "name,time,y,ydot\n" : "name,time,y\n");
     for (size_t i = 0; i < result.variableNames.size(); ++i)
     {
-      writeRows(out, result, result.variableNames[i], { static_cast<int>(i) });
+      writeRows(out, result, result.variableNames[i], { static_cast<int>(i) }, line);
     }
   }
   else
@@ -60,11 +73,9 @@ void writeCsv(const Result& result, std::ostream& out)
     for (const auto& vessel : result.vessels)
     {
       writeRows(out, result, vessel.name,
-        { vessel.flowIn, vessel.flowOut, vessel.pressureIn, vessel.pressureOut });
+        { vessel.flowIn, vessel.flowOut, vessel.pressureIn, vessel.pressureOut }, line);
     }
   }
-  out.flags(flags);
-  out.precision(precision);
 }
 
 } // namespace vesselmorph::zerod
