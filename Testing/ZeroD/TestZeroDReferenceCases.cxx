@@ -75,7 +75,7 @@ const std::map<std::string, double> roundOffSensitiveCases = {
   { "coupledBlock_closedLoopHeart_withCoronaries", 1e-3 },
 };
 
-/// Compares one reference column against our values for the rows of one name.
+/// @brief Counts values outside the tolerance and keeps the first few for the message.
 struct Comparison
 {
   std::optional<double> rangeTolerance; ///< for round-off sensitive cases
@@ -101,6 +101,7 @@ struct Comparison
   }
 };
 
+/// @brief One svZeroDSolver case, named by its file stem.
 class ZeroDReferenceCase : public ::testing::TestWithParam<std::string>
 {
 };

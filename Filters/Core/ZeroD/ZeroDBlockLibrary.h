@@ -11,7 +11,7 @@
 namespace vesselmorph::zerod
 {
 
-/// Reads parameters by name, with the catalogue's defaults for optional ones.
+/// @brief Reads parameters by name, with the catalogue's defaults for optional ones.
 class ParameterReader
 {
 public:

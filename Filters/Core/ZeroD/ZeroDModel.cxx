@@ -304,7 +304,7 @@ void checkParameterValue(
   }
 }
 
-/// Tracks the cardiac period implied by periodic inputs so that all of them agree.
+/// @brief Tracks the cardiac period implied by periodic inputs so that all of them agree.
 class PeriodCheck
 {
 public:

@@ -348,9 +348,7 @@ public:
     , chordNewton_(std::all_of(net.nonlinearBlocks.begin(), net.nonlinearBlocks.end(),
         [](const Block* block) { return !block->switches(); }))
   {
-    // Record the sparsity pattern with every contribution, then assemble the constant part.
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(net.size());
-    assembleAll(ones);
+    recordPattern();
     system_.finishPattern();
     for (auto& block : net_.blocks)
     {
@@ -409,8 +407,10 @@ public:
   }
 
 private:
-  void assembleAll(const Eigen::VectorXd& y)
+  /// Runs every assembly once into the recording system to collect the sparsity pattern.
+  void recordPattern()
   {
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(net_.size());
     for (auto& block : net_.blocks)
     {
       block->updateParameters(0.0);
@@ -421,7 +421,7 @@ private:
     // pattern, so the LU sees the same structure as svZeroDSolver's.
     for (auto& block : net_.blocks)
     {
-      block->assembleSolution(system_, y, y);
+      block->assembleSolution(system_, ones, ones);
     }
   }
 
