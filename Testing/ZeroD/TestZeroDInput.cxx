@@ -172,3 +172,22 @@ TEST(ZeroDInput, ProgrammaticModelIsValidatedToo)
     BoundaryCondition::pressure("OUT", 0.0) };
   EXPECT_THROW(solve(model), InputError);
 }
+
+TEST(ZeroDInput, ZeroWhereTheEquationsNeedPositive)
+{
+  json input = validInput();
+  input["boundary_conditions"][1] = json::parse(R"({"bc_name": "OUT", "bc_type": "CORONARY",
+    "bc_values": {"Ra1": 100.0, "Ra2": 100.0, "Rv1": 100.0, "Ca": 1e-4, "Cc": 0.0,
+                  "Pim": [0.0, 0.0], "t": [0.0, 1.0], "P_v": 0.0}})");
+  EXPECT_MESSAGE_CONTAINS(
+    inputError(input), "Value 0 for parameter 'Cc' of CORONARY boundary condition 'OUT' must be > 0");
+}
+
+TEST(ZeroDInput, IntegerOutOfRange)
+{
+  json input = validInput();
+  input["simulation_parameters"]["number_of_time_pts_per_cardiac_cycle"] = 1e3;
+  EXPECT_MESSAGE_CONTAINS(inputError(input), "must be an integer, not number");
+  input["simulation_parameters"]["number_of_time_pts_per_cardiac_cycle"] = 5000000000LL;
+  EXPECT_MESSAGE_CONTAINS(inputError(input), "is out of range");
+}

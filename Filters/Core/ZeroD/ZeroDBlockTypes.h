@@ -39,6 +39,7 @@ struct ParameterSpec
   bool optional = false;
   double defaultValue = 0.0;
   bool nonNegative = false; ///< resistances, capacitances, inductances
+  bool positive = false;    ///< values the equations divide by or scale with
 };
 
 /// @brief A block type and its parameters.

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace vesselmorph::zerod
@@ -57,7 +58,14 @@ int toInteger(const json& value, const std::string& key, const std::string& wher
     throw InputError(
       "Key '" + key + "' in " + where + " must be an integer, not " + typeName(value));
   }
-  return value.get<int>();
+  const long long integer = value.get<long long>();
+  if (integer < std::numeric_limits<int>::min() || integer > std::numeric_limits<int>::max() ||
+    (value.is_number_unsigned() && value.get<unsigned long long>() >
+        static_cast<unsigned long long>(std::numeric_limits<int>::max())))
+  {
+    throw InputError("Key '" + key + "' in " + where + " is out of range");
+  }
+  return static_cast<int>(integer);
 }
 
 bool toBoolean(const json& value, const std::string& key, const std::string& where)

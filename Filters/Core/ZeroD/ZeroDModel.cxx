@@ -95,6 +95,12 @@ ParameterSpec optional(const std::string& name, bool nonNegative = true)
   return { name, ParameterKind::Scalar, true, 0.0, nonNegative };
 }
 
+/// A parameter that must be > 0 (the block's equations would be singular otherwise).
+ParameterSpec positive(const std::string& name)
+{
+  return { name, ParameterKind::Scalar, false, 0.0, true, true };
+}
+
 ParameterSpec series(const std::string& name)
 {
   return { name, ParameterKind::Series, false, 0.0, false };
@@ -121,12 +127,12 @@ const std::vector<BlockTypeSpec>& blockTypes()
     { "BloodVesselCRL", BlockCategory::Vessel,
       { required("R_poiseuille"), optional("C"), optional("L"),
         optional("stenosis_coefficient", false) } },
-    { "BloodVesselRC", BlockCategory::Vessel, { required("Rpd"), required("Cp") } },
+    { "BloodVesselRC", BlockCategory::Vessel, { positive("Rpd"), required("Cp") } },
     { "ChamberSphere", BlockCategory::Vessel,
-      { required("rho"), required("thick0"), required("radius0"), required("W1", false),
+      { required("rho"), required("thick0"), positive("radius0"), required("W1", false),
         required("W2", false), required("eta", false), required("sigma_max", false),
         required("alpha_max", false), required("alpha_min", false), required("tsys", false),
-        required("tdias", false), required("steepness") } },
+        required("tdias", false), positive("steepness") } },
     { "NORMAL_JUNCTION", BlockCategory::Junction, {} },
     { "BloodVesselJunction", BlockCategory::Junction,
       { list("R_poiseuille"), list("L"),
@@ -139,12 +145,12 @@ const std::vector<BlockTypeSpec>& blockTypes()
     { "RCR", BlockCategory::BoundaryCondition,
       { required("Rp"), required("C"), required("Rd"), optional("Pd", false) } },
     { "CORONARY", BlockCategory::BoundaryCondition,
-      { required("Ra1"), required("Ra2"), required("Rv1"), required("Ca"), required("Cc"),
+      { required("Ra1"), required("Ra2"), positive("Rv1"), required("Ca"), positive("Cc"),
         series("Pim"), required("P_v", false), text("closed_loop_outlet", true) } },
     { "CORONARY_VAR_RES", BlockCategory::BoundaryCondition,
-      { required("Ra1"), required("Rv1"), required("Ca"), required("Cc"), series("Pim"),
-        required("P_v", false), required("Ra2_min"), required("Ra2_max"), required("T_vc"),
-        required("T_vr"), text("closed_loop_outlet", true) } },
+      { required("Ra1"), positive("Rv1"), required("Ca"), positive("Cc"), series("Pim"),
+        required("P_v", false), required("Ra2_min"), required("Ra2_max"), positive("T_vc"),
+        positive("T_vr"), text("closed_loop_outlet", true) } },
     { "ClosedLoopRCR", BlockCategory::BoundaryCondition,
       { required("Rp"), required("C"), required("Rd"), text("closed_loop_outlet", true) } },
     { "ClosedLoopCoronaryLeft", BlockCategory::BoundaryCondition,
@@ -152,11 +158,11 @@ const std::vector<BlockTypeSpec>& blockTypes()
     { "ClosedLoopCoronaryRight", BlockCategory::BoundaryCondition,
       { required("Ra"), required("Ram"), required("Rv"), required("Ca"), required("Cim") } },
     { "ClosedLoopHeartAndPulmonary", BlockCategory::Heart,
-      { required("Tsa"), required("tpwave"), required("Erv_s"), required("Elv_s"),
+      { positive("Tsa"), positive("tpwave"), required("Erv_s"), required("Elv_s"),
         required("iml"), required("imr"), required("Lra_v"), required("Rra_v"),
         required("Lrv_a"), required("Rrv_a"), required("Lla_v"), required("Rla_v"),
         required("Llv_a"), required("Rlv_ao"), required("Vrv_u", false),
-        required("Vlv_u", false), required("Rpd"), required("Cp"), required("Cpa"),
+        required("Vlv_u", false), positive("Rpd"), required("Cp"), required("Cpa"),
         required("Kxp_ra", false), required("Kxv_ra", false), required("Kxp_la", false),
         required("Kxv_la", false), required("Emax_ra"), required("Emax_la"),
         required("Vaso_ra", false), required("Vaso_la", false) } },
@@ -266,6 +272,10 @@ void checkParameterValue(
     if (!std::isfinite(v))
     {
       throw InputError("Non-finite value in " + key);
+    }
+    if (spec.positive && !(v > 0.0))
+    {
+      throw InputError("Value " + formatNumber(v) + " for " + key + " must be > 0");
     }
     if (spec.nonNegative && v < 0.0)
     {

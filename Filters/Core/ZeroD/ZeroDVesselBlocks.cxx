@@ -230,10 +230,6 @@ public:
     , resistance_(addParameter(p["Rpd"], period))
     , capacitance_(addParameter(p["Cp"], period))
   {
-    if (!(param(resistance_) > 0.0))
-    {
-      throw InputError("Parameter 'Rpd' of BloodVesselRC vessel '" + name + "' must be > 0");
-    }
   }
 
   int numberOfEquations() const override { return 2; }
