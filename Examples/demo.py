@@ -1,40 +1,59 @@
-"""VesselMorph demo: an idealized Y bifurcation, its vessel model and a rendered picture.
+"""VesselMorph demo on a built-in idealized Y bifurcation.
 
-Run by ./demo.sh (pvpython with the plugin on PV_PLUGIN_PATH); writes into
-$VESSELMORPH_DEMO_OUTPUT (default ./demo-output).
+Builds the vessel and its model, applies an aneurysm on the trunk and a 60 % stenosis on one
+daughter (chained), and writes the surfaces, centerlines and pictures. Run by ./demo.sh (pvpython
+with the plugin on PV_PLUGIN_PATH); writes into $VESSELMORPH_DEMO_OUTPUT (default ./demo-output).
 """
 import os
 
-from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, IdealizedVessel, OutputPort,
-                             SaveData, SaveScreenshot, Show, Tube, VesselModel)
+from paraview.simple import (Aneurysm, ColorBy, CreateView, Delete, GetColorTransferFunction, IdealizedVessel,
+                             OutputPort, SaveData, SaveScreenshot, Show, Stenosis, Tube, VesselModel)
 
 out = os.environ.get("VESSELMORPH_DEMO_OUTPUT", os.path.abspath("demo-output"))
 os.makedirs(out, exist_ok=True)
 
-vessel = IdealizedVessel(Shape=2, Radius=1.0, Length=8.0, DaughterLength=7.0, BifurcationAngle=70.0)
+
+def picture(surface_port, centerline_port, name, colour_by_branch=False, controls_port=None):
+    view = CreateView("RenderView")
+    view.ViewSize = [1000, 700]
+    view.OrientationAxesVisibility = 0
+    surface = Show(surface_port, view)
+    if colour_by_branch:
+        ColorBy(surface, ("POINTS", "BranchId"))
+        GetColorTransferFunction("BranchId").RescaleTransferFunction(0, 2)
+    else:
+        surface.DiffuseColor = [0.85, 0.35, 0.3]
+    surface.Opacity = 0.5
+    Show(Tube(Input=centerline_port, Radius=0.06), view)
+    if controls_port is not None:
+        controls = Show(controls_port, view)
+        controls.SetRepresentationType("Points")
+        controls.PointSize = 10
+        controls.RenderPointsAsSpheres = 1
+        ColorBy(controls, ("POINTS", "Junction"))
+    view.CameraPosition = [0, -40, 9]
+    view.CameraFocalPoint = [0, 0, 9]
+    view.CameraViewUp = [0, 0, 1]
+    view.ResetCamera()
+    SaveScreenshot(os.path.join(out, name), view, ImageResolution=[1000, 700])
+    Delete(view)
+
+
+vessel = IdealizedVessel(Shape=2, Radius=1.0, Length=8.0, DaughterLength=8.0, BifurcationAngle=60.0)
 model = VesselModel(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1))
 SaveData(os.path.join(out, "surface.vtp"), proxy=OutputPort(vessel, 0))
 SaveData(os.path.join(out, "centerlines.vtp"), proxy=OutputPort(vessel, 1))
 SaveData(os.path.join(out, "control-points.vtp"), proxy=OutputPort(model, 2))
+picture(OutputPort(model, 0), OutputPort(model, 1), "vessel-model.png", True, OutputPort(model, 2))
 
-view = CreateView("RenderView")
-view.ViewSize = [1000, 800]
-view.OrientationAxesVisibility = 0
-surface = Show(OutputPort(model, 0), view)
-ColorBy(surface, ("POINTS", "BranchId"))
-GetColorTransferFunction("BranchId").RescaleTransferFunction(0, 2)
-surface.Opacity = 0.5
-Show(Tube(Input=OutputPort(model, 1), Radius=0.06), view)
-controls = Show(OutputPort(model, 2), view)
-controls.SetRepresentationType("Points")
-controls.PointSize = 10
-controls.RenderPointsAsSpheres = 1
-ColorBy(controls, ("POINTS", "Junction"))
-view.CameraPosition = [0, -40, 9]
-view.CameraFocalPoint = [0, 0, 9]
-view.CameraViewUp = [0, 0, 1]
-view.ResetCamera()
-SaveScreenshot(os.path.join(out, "vessel-model.png"), view, ImageResolution=[1000, 800])
+# Chained edits: a fusiform aneurysm on the trunk, then a 60 % stenosis on the right daughter.
+aneurysm = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 4],
+                    Radius=3.0, Exponent=2.0, Height=0.8)
+stenosis = Stenosis(Input=OutputPort(aneurysm, 0), Centerlines=OutputPort(aneurysm, 1), Center=[2.0, 0, 11.5],
+                    AreaReduction=60, Width=0.8)
+SaveData(os.path.join(out, "morphed-surface.vtp"), proxy=OutputPort(stenosis, 0))
+SaveData(os.path.join(out, "morphed-centerlines.vtp"), proxy=OutputPort(stenosis, 1))
+picture(OutputPort(stenosis, 0), OutputPort(stenosis, 1), "morphed.png")
 
-print("Idealized bifurcation: %d surface points, %d control points"
-      % (vessel.GetDataInformation(0).GetNumberOfPoints(), model.GetDataInformation(2).GetNumberOfPoints()))
+print("Idealized bifurcation: %d surface points, %d control points; outputs in %s"
+      % (vessel.GetDataInformation(0).GetNumberOfPoints(), model.GetDataInformation(2).GetNumberOfPoints(), out))

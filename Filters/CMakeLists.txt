@@ -1,4 +1,7 @@
 set(classes
+  vtkAneurysmFilter
+  vtkStenosisFilter
+  vtkVesselMorphFilter
   vtkIdealizedVesselSource
   vtkVesselModelFilter
   vtkReparseSafeXMLDataParser
@@ -8,7 +11,7 @@ set(classes
 vtk_module_add_module(VesselMorph::Filters
   CLASSES ${classes}
   SOURCES vtkVesselMorphConversion.cxx
-  PRIVATE_HEADERS vtkVesselMorphConversion.h)
+  PRIVATE_HEADERS vtkVesselMorphConversion.h vtkVesselMorphModel.h)
 vtk_module_link(VesselMorph::Filters PRIVATE VesselMorphCore)
 
 # Debian's libexpat 2.5.0 backports reparse deferral together with the call that turns it off.

@@ -32,6 +32,70 @@ namespace
 using vesselmorph::SurfaceMesh;
 using vesselmorph::Vec3;
 
+/** The cut surface with near-coincident points merged and each opening closed by a planar fan. */
+SurfaceMesh cappedSurface(vtkPolyData* cut, const std::vector<vesselmorph::EndPlane>& ends, double merge)
+{
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(cut);
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(merge);
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertLinesToPointsOff();
+  clean->Update();
+  vtkPolyData* surface = clean->GetOutput();
+
+  SurfaceMesh mesh;
+  mesh.points.resize(surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    surface->GetPoint(i, mesh.points[i].data());
+  }
+  surface->GetPolys()->InitTraversal();
+  vtkNew<vtkIdList> ids;
+  while (surface->GetPolys()->GetNextCell(ids))
+  {
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      mesh.triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
+    }
+  }
+  mesh.faceIds.assign(mesh.triangles.size(), 1);
+  for (const auto& loop : vesselmorph::boundaryLoops(mesh.triangles))
+  {
+    Vec3 centre = Vec3::Zero();
+    for (auto id : loop)
+    {
+      centre += mesh.points[id];
+    }
+    centre /= static_cast<double>(loop.size());
+    int face = 0;
+    double nearest = 1e300;
+    for (size_t e = 0; e < ends.size(); ++e)
+    {
+      const double d = (centre - ends[e].point).norm();
+      if (d < nearest)
+      {
+        nearest = d;
+        face = static_cast<int>(e);
+      }
+    }
+    // Snap the loop onto its plane exactly so that the cap is planar.
+    for (auto id : loop)
+    {
+      mesh.points[id] -= (mesh.points[id] - ends[face].point).dot(ends[face].normal) * ends[face].normal;
+    }
+    centre -= (centre - ends[face].point).dot(ends[face].normal) * ends[face].normal;
+    const auto c = static_cast<std::int64_t>(mesh.points.size());
+    mesh.points.push_back(centre);
+    for (size_t k = 0; k < loop.size(); ++k)
+    {
+      mesh.triangles.push_back({ loop[(k + 1) % loop.size()], loop[k], c });
+      mesh.faceIds.push_back(2 + face);
+    }
+  }
+  return mesh;
+}
+
 /**
  * The bifurcation's surface: zero level set of the lumen's signed distance (flying edges),
  * cut flat at the three end planes, each opening closed by a planar fan cap.
@@ -91,63 +155,16 @@ SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
     clip->Update();
     surface = clip->GetOutput();
   }
-  // Merge the slivers that cutting leaves next to the end planes.
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputData(surface);
-  clean->ToleranceIsAbsoluteOn();
-  clean->SetAbsoluteTolerance(0.1 * h);
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertLinesToPointsOff();
-  clean->Update();
-  surface = clean->GetOutput();
-
+  // Merging the slivers that cutting leaves next to the end planes can pinch the surface where
+  // two slivers meet: try decreasing merge distances until the capped surface is a closed manifold.
   SurfaceMesh mesh;
-  mesh.points.resize(surface->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  for (double merge : { 0.1 * h, 0.02 * h, 0.0 })
   {
-    surface->GetPoint(i, mesh.points[i].data());
-  }
-  surface->GetPolys()->InitTraversal();
-  vtkNew<vtkIdList> ids;
-  while (surface->GetPolys()->GetNextCell(ids))
-  {
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    mesh = cappedSurface(surface, ends, merge);
+    const auto report = vesselmorph::edgeReport(mesh.triangles);
+    if (report.boundaryEdges == 0 && report.nonManifoldEdges == 0 && report.inconsistentEdges == 0)
     {
-      mesh.triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
-    }
-  }
-  mesh.faceIds.assign(mesh.triangles.size(), 1);
-  for (const auto& loop : vesselmorph::boundaryLoops(mesh.triangles))
-  {
-    Vec3 centre = Vec3::Zero();
-    for (auto id : loop)
-    {
-      centre += mesh.points[id];
-    }
-    centre /= static_cast<double>(loop.size());
-    int face = 0;
-    double nearest = 1e300;
-    for (size_t e = 0; e < ends.size(); ++e)
-    {
-      const double d = (centre - ends[e].point).norm();
-      if (d < nearest)
-      {
-        nearest = d;
-        face = static_cast<int>(e);
-      }
-    }
-    // Snap the loop onto its plane exactly so that the cap is planar.
-    for (auto id : loop)
-    {
-      mesh.points[id] -= (mesh.points[id] - ends[face].point).dot(ends[face].normal) * ends[face].normal;
-    }
-    centre -= (centre - ends[face].point).dot(ends[face].normal) * ends[face].normal;
-    const auto c = static_cast<std::int64_t>(mesh.points.size());
-    mesh.points.push_back(centre);
-    for (size_t k = 0; k < loop.size(); ++k)
-    {
-      mesh.triangles.push_back({ loop[(k + 1) % loop.size()], loop[k], c });
-      mesh.faceIds.push_back(2 + face);
+      break;
     }
   }
   if (vesselmorph::signedVolume(mesh.points, mesh.triangles) < 0)

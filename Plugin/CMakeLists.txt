@@ -5,4 +5,6 @@ paraview_add_plugin(VesselMorph
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ReparseSafeXMLReaders.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/IdealizedVessel.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VesselModel.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VesselModel.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Stenosis.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Aneurysm.xml")

@@ -4,7 +4,8 @@ add_library(VesselMorphCore STATIC
   VesselTree.cxx
   SurfaceBinding.cxx
   IdealizedVessel.cxx
-  MeshTopology.cxx)
+  MeshTopology.cxx
+  LumenMorphs.cxx)
 target_include_directories(VesselMorphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)
 target_compile_options(VesselMorphCore PRIVATE -Wall -Wextra)

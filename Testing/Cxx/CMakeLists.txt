@@ -1,5 +1,6 @@
 add_executable(TestVesselMorphCore
   TestVesselTree.cxx
-  TestSurfaceBinding.cxx)
+  TestSurfaceBinding.cxx
+  TestLumenMorphs.cxx)
 target_link_libraries(TestVesselMorphCore PRIVATE VesselMorphCore GTest::gtest_main)
 gtest_discover_tests(TestVesselMorphCore TEST_PREFIX "Core.")

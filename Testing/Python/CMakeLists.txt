@@ -4,7 +4,10 @@ set(python_tests
   TestReparseSafeReaders
   TestIdealizedVessel
   TestVesselModelRealData
-  TestRenderIdealizedVessel)
+  TestRenderIdealizedVessel
+  TestStenosis
+  TestAneurysm
+  TestRenderMorphs)
 
 foreach (test IN LISTS python_tests)
   add_test(NAME "Python.${test}"

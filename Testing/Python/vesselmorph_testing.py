@@ -119,3 +119,35 @@ def compare_image(png, baseline_name, threshold=0.005):
         difference = np.abs(pixels[:, :3] - bpixels[:, :3]).mean() / 255.0
         check(difference <= threshold,
               "image %s differs from its baseline by %.4f (threshold %.3f)" % (png, difference, threshold))
+
+
+def section_area(poly, origin, normal):
+    """Area of the cross-section of a surface by the plane (origin, normal): the loop nearest origin."""
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+    from vtkmodules.vtkFiltersCore import vtkCutter, vtkStripper
+    plane = vtkPlane()
+    plane.SetOrigin(*origin)
+    plane.SetNormal(*normal)
+    cutter = vtkCutter()
+    cutter.SetCutFunction(plane)
+    cutter.SetInputData(poly.VTKObject if hasattr(poly, "VTKObject") else poly)
+    stripper = vtkStripper()
+    stripper.SetInputConnection(cutter.GetOutputPort())
+    stripper.JoinContiguousSegmentsOn()
+    stripper.Update()
+    loops = stripper.GetOutput()
+    points = vtk_to_numpy(loops.GetPoints().GetData())
+    best, best_distance = 0.0, np.inf
+    lines = loops.GetLines()
+    lines.InitTraversal()
+    from vtkmodules.vtkCommonCore import vtkIdList
+    ids = vtkIdList()
+    while lines.GetNextCell(ids):
+        loop = points[[ids.GetId(k) for k in range(ids.GetNumberOfIds())]]
+        centre = loop.mean(axis=0)
+        distance = np.linalg.norm(centre - np.asarray(origin))
+        if distance < best_distance:
+            rolled = np.roll(loop, -1, axis=0)
+            best = 0.5 * abs(np.dot(np.cross(loop, rolled).sum(axis=0), np.asarray(normal) / np.linalg.norm(normal)))
+            best_distance = distance
+    return best

@@ -1,0 +1,352 @@
+#include "LumenMorphs.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <cstdint>
+#include <sstream>
+
+namespace vesselmorph
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/** Shortest arc-length distance from one node to every node (Dijkstra over branches). */
+std::vector<double> nodeDistances(const VesselTree& tree, int source)
+{
+  std::vector<double> distance(tree.nodes().size(), Infinity);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  distance[source] = 0.0;
+  queue.push({ 0.0, source });
+  while (!queue.empty())
+  {
+    auto [d, n] = queue.top();
+    queue.pop();
+    if (d > distance[n])
+    {
+      continue;
+    }
+    for (int b : tree.nodes()[n].branches)
+    {
+      const auto& branch = tree.branches()[b];
+      const int other = branch.startNode == n ? branch.endNode : branch.startNode;
+      const double next = d + branch.length();
+      if (next < distance[other])
+      {
+        distance[other] = next;
+        queue.push({ next, other });
+      }
+    }
+  }
+  return distance;
+}
+
+void fail(const std::ostringstream& msg) { throw InputError(msg.str()); }
+}
+
+TreeDistance::TreeDistance(const VesselTree& tree, TreePoint origin)
+  : Tree(tree)
+  , Origin(origin)
+{
+  const auto& branch = tree.branches().at(origin.branch);
+  FromStart = nodeDistances(tree, branch.startNode);
+  FromEnd = nodeDistances(tree, branch.endNode);
+}
+
+double TreeDistance::operator()(TreePoint p) const
+{
+  if (p.branch == Origin.branch)
+  {
+    return std::abs(p.s - Origin.s);
+  }
+  const auto& from = Tree.branches()[Origin.branch];
+  const auto& to = Tree.branches()[p.branch];
+  const double toStart = p.s, toEnd = to.length() - p.s;
+  const double viaStart = Origin.s + std::min(FromStart[to.startNode] + toStart, FromStart[to.endNode] + toEnd);
+  const double viaEnd =
+    from.length() - Origin.s + std::min(FromEnd[to.startNode] + toStart, FromEnd[to.endNode] + toEnd);
+  return std::min(viaStart, viaEnd);
+}
+
+void validate(const StenosisParameters& p)
+{
+  std::ostringstream msg;
+  if (!(p.areaReduction >= 0.0 && p.areaReduction < 100.0))
+  {
+    msg << "AreaReduction must be in [0, 100) percent (got " << p.areaReduction << ")";
+    fail(msg);
+  }
+  if (!(p.width > 0.0) || !std::isfinite(p.width))
+  {
+    msg << "Width (sigma) must be positive (got " << p.width << ")";
+    fail(msg);
+  }
+}
+
+double stenosisScale(double u, const StenosisParameters& p)
+{
+  const double x = std::abs(u) / p.width;
+  double g = 0.0;
+  if (p.profile == StenosisProfile::Gaussian)
+  {
+    // Shifted so that it reaches zero at 4 sigma: nothing beyond moves at all.
+    const double floor = std::exp(-8.0);
+    g = x < 4.0 ? (std::exp(-0.5 * x * x) - floor) / (1.0 - floor) : 0.0;
+  }
+  else
+  {
+    g = x < 2.0 ? 0.5 * (1.0 + std::cos(Pi * x / 2.0)) : 0.0;
+  }
+  const double centre = std::sqrt(1.0 - p.areaReduction / 100.0);
+  return 1.0 - (1.0 - centre) * g;
+}
+
+std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
+  const SurfaceMesh& mesh, const StenosisParameters& p)
+{
+  validate(p);
+  const TreeDistance along(tree, p.center);
+  std::vector<Vec3> points = mesh.points;
+  const auto& vertices = binding.vertices();
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const auto& v = vertices[i];
+    if (v.cap >= 0 || v.branch < 0)
+    {
+      continue;
+    }
+    const double f = stenosisScale(along({ v.branch, v.s }), p);
+    if (f != 1.0)
+    {
+      points[i] = v.projection + f * (mesh.points[i] - v.projection);
+    }
+  }
+  return points;
+}
+
+void validate(const AneurysmParameters& p)
+{
+  std::ostringstream msg;
+  if (!p.center.allFinite())
+  {
+    msg << "Center is not finite";
+    fail(msg);
+  }
+  if (!(p.radius > 0.0) || !std::isfinite(p.radius))
+  {
+    msg << "Radius (of the sphere of influence) must be positive (got " << p.radius << ")";
+    fail(msg);
+  }
+  if (!(p.exponent > 0.0) || !std::isfinite(p.exponent))
+  {
+    msg << "Exponent must be positive (got " << p.exponent << ")";
+    fail(msg);
+  }
+  if (!std::isfinite(p.height))
+  {
+    msg << "Height must be finite (got " << p.height << ")";
+    fail(msg);
+  }
+}
+
+std::vector<Vec3> vertexNormals(const SurfaceMesh& mesh, int smoothing)
+{
+  std::vector<Vec3> normals(mesh.points.size(), Vec3::Zero());
+  for (const auto& tri : mesh.triangles)
+  {
+    // The cross product's length is twice the area: an area-weighted sum.
+    const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+    for (auto id : tri)
+    {
+      normals[id] += n;
+    }
+  }
+  for (int round = 0; round < smoothing; ++round)
+  {
+    std::vector<Vec3> sum = normals;
+    for (const auto& tri : mesh.triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        sum[tri[k]] += normals[tri[(k + 1) % 3]].normalized() * normals[tri[k]].norm();
+      }
+    }
+    normals.swap(sum);
+  }
+  for (auto& n : normals)
+  {
+    const double len = n.norm();
+    n = len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+  }
+  return normals;
+}
+
+std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh, const AneurysmParameters& p)
+{
+  validate(p);
+  const auto& vertices = binding.vertices();
+  double nearest = Infinity;
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    if (vertices[i].cap < 0)
+    {
+      nearest = std::min(nearest, (mesh.points[i] - p.center).norm());
+    }
+  }
+  if (!(nearest < p.radius))
+  {
+    std::ostringstream msg;
+    msg << "no wall vertex lies within Radius " << p.radius << " of Center (nearest at " << nearest
+        << "): increase Radius or move Center onto the vessel";
+    throw InputError(msg.str());
+  }
+  const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
+  const auto normals = vertexNormals(mesh, 2);
+  std::vector<Vec3> points = mesh.points;
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const double d = (mesh.points[i] - p.center).norm();
+    if (vertices[i].cap >= 0 || d >= p.radius)
+    {
+      continue;
+    }
+    const double w = std::pow(1.0 - d / p.radius, p.exponent);
+    points[i] += (p.height * w / wMax) * normals[i];
+  }
+  return points;
+}
+
+int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after)
+{
+  int count = 0;
+  for (const auto& tri : mesh.triangles)
+  {
+    const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+    const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
+    count += n0.dot(n1) <= 0.0;
+  }
+  return count;
+}
+
+namespace
+{
+/** Area and nearest wall distance of a plane section through c (normal n) of some triangles. */
+struct Section
+{
+  double area = 0.0;
+  double nearest = Infinity;
+};
+
+Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<int>& selected, const Vec3& c, const Vec3& n)
+{
+  Section section;
+  for (int t : selected)
+  {
+    const auto& tri = triangles[t];
+    double d[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = (points[tri[k]] - c).dot(n);
+    }
+    Vec3 crossing[2];
+    int found = 0;
+    for (int k = 0; k < 3 && found < 2; ++k)
+    {
+      const double a = d[k], b = d[(k + 1) % 3];
+      if ((a >= 0.0) != (b >= 0.0)) // a point exactly on the plane counts as above it
+      {
+        const double w = a / (a - b);
+        crossing[found++] = points[tri[k]] + w * (points[tri[(k + 1) % 3]] - points[tri[k]]);
+      }
+    }
+    if (found < 2)
+    {
+      continue;
+    }
+    // Orient the segment like the section loop of an outward-facing surface, then add the
+    // signed area of the triangle it spans with the centre.
+    const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
+    if ((crossing[1] - crossing[0]).dot(n.cross(normal)) < 0.0)
+    {
+      std::swap(crossing[0], crossing[1]);
+    }
+    section.area += 0.5 * (crossing[0] - c).cross(crossing[1] - c).dot(n);
+    const Vec3 ab = crossing[1] - crossing[0];
+    const double u = ab.squaredNorm() > 0.0 ? std::clamp((c - crossing[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    section.nearest = std::min(section.nearest, (crossing[0] + u * ab - c).norm());
+  }
+  return section;
+}
+}
+
+std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
+  const std::vector<TreeLocation>& where, const SurfaceMesh& mesh, const std::vector<Vec3>& after)
+{
+  // Wall vertices of each branch sorted by arc length, and the triangles around each vertex.
+  const auto& vertices = binding.vertices();
+  std::vector<std::vector<std::pair<double, int>>> byBranch(tree.branches().size());
+  for (size_t i = 0; i < vertices.size(); ++i)
+  {
+    if (vertices[i].cap < 0 && vertices[i].branch >= 0)
+    {
+      byBranch[vertices[i].branch].push_back({ vertices[i].s, static_cast<int>(i) });
+    }
+  }
+  for (auto& list : byBranch)
+  {
+    std::sort(list.begin(), list.end());
+  }
+  std::vector<std::vector<int>> around(mesh.points.size());
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    for (auto id : mesh.triangles[t])
+    {
+      around[id].push_back(static_cast<int>(t));
+    }
+  }
+  std::vector<int> stamp(mesh.triangles.size(), -1);
+  std::vector<SectionChange> changes(where.size());
+  for (size_t k = 0; k < where.size(); ++k)
+  {
+    const auto& loc = where[k];
+    if (loc.branch < 0)
+    {
+      continue;
+    }
+    // The section is cut from the triangles near this place of this branch only, so that other
+    // vessels crossing the plane do not count.
+    const double window = 2.0 * tree.radius(loc.branch, loc.s);
+    const auto& list = byBranch[loc.branch];
+    const auto lo = std::lower_bound(list.begin(), list.end(), std::make_pair(loc.s - window, -1));
+    const auto hi = std::upper_bound(list.begin(), list.end(), std::make_pair(loc.s + window, INT32_MAX));
+    std::vector<int> selected;
+    for (auto it = lo; it != hi; ++it)
+    {
+      for (int t : around[it->second])
+      {
+        if (stamp[t] != static_cast<int>(k))
+        {
+          stamp[t] = static_cast<int>(k);
+          selected.push_back(t);
+        }
+      }
+    }
+    const Vec3 c = tree.position(loc.branch, loc.s);
+    const Vec3 n = tree.tangent(loc.branch, loc.s);
+    const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);
+    const Section now = planeSection(after, mesh.triangles, selected, c, n);
+    if (old.area > 0.0 && now.area > 0.0 && std::isfinite(old.nearest) && old.nearest > 0.0)
+    {
+      changes[k] = { now.nearest / old.nearest, now.area / old.area };
+    }
+  }
+  return changes;
+}
+}

@@ -1,0 +1,49 @@
+#include "vtkAneurysmFilter.h"
+
+#include "LumenMorphs.h"
+#include "vtkVesselMorphModel.h"
+
+#include "vtkObjectFactory.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkAneurysmFilter);
+
+void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result)
+{
+  vesselmorph::AneurysmParameters p;
+  p.center = Eigen::Vector3d(this->Center[0], this->Center[1], this->Center[2]);
+  p.radius = this->Radius;
+  p.exponent = this->Exponent;
+  p.height = this->Height;
+  vesselmorph::validate(p);
+  const auto where = model.Tree.closestPoint(p.center);
+  const double lumen = model.Tree.radius(where.branch, where.s);
+  if (where.distance > 3.0 * lumen)
+  {
+    std::ostringstream msg;
+    msg << "Center is " << where.distance << " from the nearest centerline point, more than three lumen radii ("
+        << lumen << "): place it on or inside the vessel";
+    throw vesselmorph::InputError(msg.str());
+  }
+  if (this->SnapToCenterline)
+  {
+    p.center = where.point;
+  }
+  result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, p);
+}
+
+std::string vtkAneurysmFilter::FoldingAdvice() const
+{
+  return "lower Height or increase Radius (the bulge is steeper than the mesh resolves)";
+}
+
+void vtkAneurysmFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Center: (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2] << ")\n";
+  os << indent << "SnapToCenterline: " << (this->SnapToCenterline ? "on" : "off") << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "Exponent: " << this->Exponent << "\n";
+  os << indent << "Height: " << this->Height << "\n";
+}

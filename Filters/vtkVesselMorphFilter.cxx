@@ -1,0 +1,263 @@
+#include "vtkVesselMorphFilter.h"
+
+#include "LumenMorphs.h"
+#include "vtkVesselMorphConversion.h"
+#include "vtkVesselMorphModel.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+
+namespace
+{
+/** A fresh array like `like` (name, type, components) holding the given 3-vectors. */
+vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, const std::vector<Eigen::Vector3d>& values)
+{
+  vtkSmartPointer<vtkDataArray> array = vtkSmartPointer<vtkDataArray>::Take(like->NewInstance());
+  array->SetName(like->GetName());
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetTuple(static_cast<vtkIdType>(i), values[i].data());
+  }
+  return array;
+}
+
+/** Replaces point and cell normal arrays, when the input has them, by ones of the new shape. */
+void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
+  const std::vector<Eigen::Vector3d>& points)
+{
+  vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
+  if (!pointNormals)
+  {
+    pointNormals = output->GetPointData()->GetArray("Normals");
+  }
+  if (pointNormals && pointNormals->GetNumberOfComponents() == 3)
+  {
+    vesselmorph::SurfaceMesh moved{ points, mesh.triangles, {} };
+    const bool active = pointNormals == output->GetPointData()->GetNormals();
+    auto array = vectorArrayLike(pointNormals, vesselmorph::vertexNormals(moved));
+    output->GetPointData()->AddArray(array); // same name: replaces the input's array
+    if (active)
+    {
+      output->GetPointData()->SetNormals(array);
+    }
+  }
+  vtkDataArray* cellNormals = output->GetCellData()->GetNormals();
+  if (!cellNormals)
+  {
+    cellNormals = output->GetCellData()->GetArray("Normals");
+  }
+  if (cellNormals && cellNormals->GetNumberOfComponents() == 3)
+  {
+    std::vector<Eigen::Vector3d> normals(output->GetNumberOfCells(), Eigen::Vector3d::Zero());
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+    {
+      output->GetCellPoints(c, ids);
+      // Newell's method: correct for any planar polygon.
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        const auto& a = points[ids->GetId(k)];
+        const auto& b = points[ids->GetId((k + 1) % ids->GetNumberOfIds())];
+        normals[c] += a.cross(b);
+      }
+      normals[c].normalize();
+    }
+    const bool active = cellNormals == output->GetCellData()->GetNormals();
+    auto array = vectorArrayLike(cellNormals, normals);
+    output->GetCellData()->AddArray(array);
+    if (active)
+    {
+      output->GetCellData()->SetNormals(array);
+    }
+  }
+}
+
+/** A copy of `like` (or a new double array named `name`) with value(i) per point. */
+template <class Value>
+vtkSmartPointer<vtkDataArray> scalarArray(vtkDataArray* like, const char* name, vtkIdType n, Value value)
+{
+  vtkSmartPointer<vtkDataArray> array =
+    like ? vtkSmartPointer<vtkDataArray>::Take(like->NewInstance()) : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkDoubleArray>::New());
+  array->SetName(like ? like->GetName() : name);
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    array->SetComponent(i, 0, value(i));
+  }
+  return array;
+}
+}
+
+vtkVesselMorphFilter::vtkVesselMorphFilter()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MaximumInscribedSphereRadius");
+}
+
+vtkVesselMorphFilter::~vtkVesselMorphFilter() = default;
+
+vtkDataSet* vtkVesselMorphFilter::GetCenterlinesOutput()
+{
+  return vtkDataSet::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+int vtkVesselMorphFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkPointSet");
+  return 1;
+}
+
+int vtkVesselMorphFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkPointSet");
+  return 1;
+}
+
+vtkTypeBool vtkVesselMorphFilter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkVesselMorphFilter::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* surfaceInfo = outputVector->GetInformationObject(0);
+  if (!vtkPolyData::SafeDownCast(surfaceInfo->Get(vtkDataObject::DATA_OBJECT())))
+  {
+    vtkNew<vtkPolyData> surface;
+    surfaceInfo->Set(vtkDataObject::DATA_OBJECT(), surface);
+  }
+  vtkDataObject* centerlines = vtkDataObject::GetData(inputVector[1], 0);
+  vtkInformation* centerlinesInfo = outputVector->GetInformationObject(1);
+  vtkDataObject* current = centerlinesInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (centerlines && (!current || !current->IsA(centerlines->GetClassName())))
+  {
+    vtkSmartPointer<vtkDataObject> output = vtkSmartPointer<vtkDataObject>::Take(centerlines->NewInstance());
+    centerlinesInfo->Set(vtkDataObject::DATA_OBJECT(), output);
+  }
+  else if (!centerlines && !current)
+  {
+    vtkNew<vtkPolyData> empty;
+    centerlinesInfo->Set(vtkDataObject::DATA_OBJECT(), empty);
+  }
+  return 1;
+}
+
+int vtkVesselMorphFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPointSet* centerlines = vtkPointSet::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPointSet* centerlinesOutput = vtkPointSet::GetData(outputVector, 1);
+  if (!surface || !centerlines)
+  {
+    vtkErrorMacro("Both inputs are required: the surface (Input) and its centerlines (Centerlines).");
+    return 0;
+  }
+  try
+  {
+    vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
+    vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
+    const std::string radiusName = radius && radius->GetName() ? radius->GetName() : "";
+    if (!this->Model || this->Model->SurfaceTime != surface->GetMTime() ||
+      this->Model->CenterlinesTime != centerlines->GetMTime() || this->Model->RadiusArray != radiusName ||
+      this->Model->ControlPointSpacing != this->ControlPointSpacing)
+    {
+      this->Model.reset();
+      auto model = std::make_unique<vtkVesselMorphModel>();
+      model->Mesh = vesselmorph::toSurfaceMesh(surface);
+      vesselmorph::TreeOptions options;
+      options.controlPointSpacing = this->ControlPointSpacing;
+      model->Tree = vesselmorph::buildVesselTree(centerlines, radius, &model->Mesh, options);
+      model->Binding = vesselmorph::SurfaceBinding::bind(model->Tree, model->Mesh);
+      model->SurfaceTime = surface->GetMTime();
+      model->CenterlinesTime = centerlines->GetMTime();
+      model->RadiusArray = radiusName;
+      model->ControlPointSpacing = this->ControlPointSpacing;
+      this->Model = std::move(model);
+    }
+    this->UpdateProgress(0.3);
+    const vtkVesselMorphModel& model = *this->Model;
+    vtkVesselMorphResult result;
+    this->MorphSurface(model, result);
+    const std::vector<Eigen::Vector3d>& points = result.Points;
+    this->UpdateProgress(0.7);
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    if (const int folded = vesselmorph::invertedTriangles(model.Mesh, points))
+    {
+      vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
+                      << this->FoldingAdvice() << ".");
+    }
+
+    output->ShallowCopy(surface);
+    vtkNew<vtkPoints> moved;
+    moved->SetDataType(surface->GetPoints()->GetDataType());
+    moved->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      moved->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+    }
+    output->SetPoints(moved);
+    recomputeNormals(output, model.Mesh, points);
+
+    centerlinesOutput->ShallowCopy(centerlines);
+    const auto& where = model.Tree.inputLocations();
+    const auto changes = vesselmorph::sectionChanges(model.Tree, model.Binding, where, model.Mesh, points);
+    const vtkIdType n = centerlines->GetNumberOfPoints();
+    vtkDataArray* area = centerlines->GetPointData()->GetArray("CenterlineSectionArea");
+    auto oldRadius = [&](vtkIdType i) {
+      return radius ? radius->GetComponent(i, 0) : model.Tree.radius(where[i].branch, where[i].s);
+    };
+    auto newRadius = scalarArray(radius, "MaximumInscribedSphereRadius", n,
+      [&](vtkIdType i) { return oldRadius(i) * changes[i].radiusScale; });
+    auto newArea = scalarArray(area, "CenterlineSectionArea", n, [&](vtkIdType i) {
+      const double before = area ? area->GetComponent(i, 0) : 3.14159265358979323846 * std::pow(oldRadius(i), 2);
+      return before * changes[i].areaScale;
+    });
+    centerlinesOutput->GetPointData()->AddArray(newRadius);
+    centerlinesOutput->GetPointData()->AddArray(newArea);
+  }
+  catch (const vesselmorph::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    centerlinesOutput->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkVesselMorphFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ControlPointSpacing: " << this->ControlPointSpacing << "\n";
+  os << indent << "Model: " << (this->Model ? "built" : "none") << "\n";
+}

@@ -1,0 +1,76 @@
+/**
+ * @class vtkVesselMorphFilter
+ * @brief Base of the VesselMorph shape tools: surface and centerlines in, both morphed out.
+ *
+ * Input port 0 (Input): the vessel surface (vtkPolyData of polygons, closed or open).
+ * Input port 1 (Centerlines): its centerlines, in SimVascular's or VMTK's convention
+ * (vtkPolyData or vtkUnstructuredGrid of lines/polylines). Input array 0 selects the centerline
+ * radius (default MaximumInscribedSphereRadius, then Radius; without one the radius is
+ * measured from the surface).
+ *
+ * Output port 0: the input surface with moved points only — same points, cells,
+ * connectivity and arrays; point and cell "Normals" are recomputed. Output port 1: the input
+ * centerlines with every array, the radius array and CenterlineSectionArea (added when
+ * missing) updated to the new lumen. Outputs of one tool connect to the inputs of the next.
+ *
+ * The vessel tree and surface binding are built once per input and reused while only the
+ * tool's parameters change. Subclasses compute the new surface points.
+ */
+#ifndef vtkVesselMorphFilter_h
+#define vtkVesselMorphFilter_h
+
+#include "vtkPolyDataAlgorithm.h"
+
+#include "VesselMorphFiltersModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+struct vtkVesselMorphModel;
+struct vtkVesselMorphResult;
+
+class vtkDataSet;
+
+class VESSELMORPHFILTERS_EXPORT vtkVesselMorphFilter : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkVesselMorphFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Connects the centerlines (input port 1). */
+  void SetCenterlinesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  /** The morphed centerlines (output port 1): vtkPolyData or vtkUnstructuredGrid like the input. */
+  vtkDataSet* GetCenterlinesOutput();
+
+  ///@{
+  /** Control-point spacing in multiples of the branch's mean radius (default 1). */
+  vtkSetClampMacro(ControlPointSpacing, double, 0.05, 100.0);
+  vtkGetMacro(ControlPointSpacing, double);
+  ///@}
+
+protected:
+  vtkVesselMorphFilter();
+  ~vtkVesselMorphFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /** Fills the new position of every surface point; throws vesselmorph::InputError on bad parameters. */
+  virtual void MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result) = 0;
+  /** What to change when the morph would fold the surface (part of the warning). */
+  virtual std::string FoldingAdvice() const = 0;
+
+  double ControlPointSpacing = 1.0;
+
+private:
+  vtkVesselMorphFilter(const vtkVesselMorphFilter&) = delete;
+  void operator=(const vtkVesselMorphFilter&) = delete;
+
+  std::unique_ptr<vtkVesselMorphModel> Model;
+};
+
+#endif

@@ -1,0 +1,35 @@
+/**
+ * @file vtkVesselMorphModel.h
+ * @brief The vessel model a morph filter works on (module-internal, not wrapped).
+ */
+#ifndef vtkVesselMorphModel_h
+#define vtkVesselMorphModel_h
+
+#include "SurfaceBinding.h"
+#include "VesselTree.h"
+
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+/** @brief Tree, binding and plain surface of one pair of inputs, kept while the inputs stay. */
+struct vtkVesselMorphModel
+{
+  vesselmorph::VesselTree Tree;
+  vesselmorph::SurfaceMesh Mesh;
+  vesselmorph::SurfaceBinding Binding;
+  // What the model was built from.
+  vtkMTimeType SurfaceTime = 0;
+  vtkMTimeType CenterlinesTime = 0;
+  std::string RadiusArray;
+  double ControlPointSpacing = 0.0;
+};
+
+/** @brief What a morph produced: the new surface points. */
+struct vtkVesselMorphResult
+{
+  std::vector<vesselmorph::Vec3> Points;
+};
+
+#endif

@@ -1,0 +1,170 @@
+// Unit tests of the stenosis and aneurysm kernels and of the section measurements.
+#include "IdealizedVessel.h"
+#include "LumenMorphs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vesselmorph;
+
+namespace
+{
+
+struct Tube
+{
+  IdealizedCenterline centerline;
+  SurfaceMesh mesh;
+  VesselTree tree;
+  SurfaceBinding binding;
+};
+
+Tube tube(VesselShape shape = VesselShape::Straight)
+{
+  VesselParameters p;
+  p.shape = shape;
+  p.length = 20.0;
+  p.resolution = 48;
+  Tube t;
+  t.centerline = idealizedCenterline(p);
+  t.mesh = sweptTube(t.centerline, p.resolution);
+  CenterlineInput input;
+  input.points = t.centerline.points;
+  input.radius = t.centerline.radius;
+  for (const auto& line : t.centerline.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  t.tree = VesselTree::fromCenterlines(input);
+  t.binding = SurfaceBinding::bind(t.tree, t.mesh);
+  return t;
+}
+}
+
+TEST(StenosisProfile, ExactAtTheCentreAndOneBeyondTheSupport)
+{
+  StenosisParameters p;
+  p.areaReduction = 75.0;
+  p.width = 2.0;
+  EXPECT_DOUBLE_EQ(stenosisScale(0.0, p), 0.5);
+  EXPECT_DOUBLE_EQ(stenosisScale(8.0, p), 1.0);
+  EXPECT_DOUBLE_EQ(stenosisScale(-8.5, p), 1.0);
+  EXPECT_LT(stenosisScale(7.9, p), 1.0);
+  double previous = 0.0;
+  for (double u = 0.0; u < 8.0; u += 0.1)
+  {
+    const double f = stenosisScale(u, p);
+    EXPECT_GE(f, previous);
+    previous = f;
+  }
+  p.profile = StenosisProfile::Cosine;
+  EXPECT_DOUBLE_EQ(stenosisScale(0.0, p), 0.5);
+  EXPECT_DOUBLE_EQ(stenosisScale(4.0, p), 1.0);
+  EXPECT_NEAR(stenosisScale(2.0, p), 0.75, 1e-12);
+}
+
+TEST(StenosisProfile, RejectsOutOfRangeParameters)
+{
+  StenosisParameters p;
+  p.areaReduction = 100.0;
+  EXPECT_THROW(validate(p), InputError);
+  p.areaReduction = -1.0;
+  EXPECT_THROW(validate(p), InputError);
+  p.areaReduction = 50.0;
+  p.width = 0.0;
+  EXPECT_THROW(validate(p), InputError);
+}
+
+TEST(TreeDistance, FollowsTheTreeThroughJunctions)
+{
+  VesselParameters p;
+  p.shape = VesselShape::Bifurcation;
+  p.length = 10.0;
+  p.daughterLength = 8.0;
+  const auto c = idealizedCenterline(p);
+  CenterlineInput input{ c.points, {}, c.radius };
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  const auto tree = VesselTree::fromCenterlines(input);
+  const TreeDistance along(tree, { 1, 3.0 });
+  EXPECT_NEAR(along({ 1, 5.0 }), 2.0, 1e-9);
+  EXPECT_NEAR(along({ 2, 3.0 }), 6.0, 1e-9); // through the junction, not across the gap
+  EXPECT_NEAR(along({ 0, 4.0 }), 9.0, 1e-9);
+}
+
+TEST(Stenosis, ScalesTheCentralSectionExactly)
+{
+  auto t = tube();
+  for (double p : { 30.0, 60.0, 90.0 })
+  {
+    StenosisParameters s;
+    s.center = { 0, 10.0 };
+    s.areaReduction = p;
+    s.width = 1.5;
+    const auto after = applyStenosis(t.tree, t.binding, t.mesh, s);
+    const auto changes = sectionChanges(t.tree, t.binding, { t.tree.closestPoint(Vec3(0, 0, 10)) }, t.mesh, after);
+    // The section between two rings meets vertices scaled slightly less: second order in the spacing.
+    EXPECT_NEAR(changes[0].areaScale, 1.0 - p / 100.0, 5e-3 * (1.0 - p / 100.0));
+    EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
+    EXPECT_EQ(invertedTriangles(t.mesh, after), 0);
+    for (size_t i = 0; i < after.size(); ++i)
+    {
+      if (std::abs(t.mesh.points[i].z() - 10.0) >= 6.0)
+      {
+        EXPECT_EQ(after[i], t.mesh.points[i]);
+      }
+    }
+  }
+}
+
+TEST(Aneurysm, PeakDisplacementIsTheHeight)
+{
+  auto t = tube(VesselShape::Curved);
+  AneurysmParameters a;
+  a.center = t.tree.position(0, 10.0);
+  a.radius = 3.0;
+  a.exponent = 2.0;
+  a.height = 0.7;
+  const auto after = applyAneurysm(t.binding, t.mesh, a);
+  double largest = 0.0;
+  for (size_t i = 0; i < after.size(); ++i)
+  {
+    const double moved = (after[i] - t.mesh.points[i]).norm();
+    largest = std::max(largest, moved);
+    if ((t.mesh.points[i] - a.center).norm() >= a.radius)
+    {
+      EXPECT_EQ(moved, 0.0);
+    }
+  }
+  EXPECT_NEAR(largest, 0.7, 1e-12);
+  EXPECT_EQ(invertedTriangles(t.mesh, after), 0);
+  // The central section grows by about ((r + H) / r)^2 (normals are smoothed, so a little less).
+  const auto changes = sectionChanges(t.tree, t.binding, { t.tree.closestPoint(a.center) }, t.mesh, after);
+  EXPECT_NEAR(changes[0].areaScale, std::pow(1.7, 2), 0.05 * std::pow(1.7, 2));
+}
+
+TEST(Aneurysm, RejectsASphereThatMissesTheWall)
+{
+  auto t = tube();
+  AneurysmParameters a;
+  a.center = Vec3(0, 0, 10);
+  a.radius = 0.5; // inside the lumen, touching no wall vertex
+  EXPECT_THROW(applyAneurysm(t.binding, t.mesh, a), InputError);
+  a.radius = -1.0;
+  EXPECT_THROW(validate(a), InputError);
+}
+
+TEST(Sections, AreaOfATubeSection)
+{
+  auto t = tube();
+  std::vector<Vec3> scaled = t.mesh.points;
+  for (auto& x : scaled)
+  {
+    x = Vec3(2.0 * x.x(), 2.0 * x.y(), x.z());
+  }
+  const auto changes = sectionChanges(t.tree, t.binding, { t.tree.closestPoint(Vec3(0, 0, 7.3)) }, t.mesh, scaled);
+  EXPECT_NEAR(changes[0].areaScale, 4.0, 1e-9);
+  EXPECT_NEAR(changes[0].radiusScale, 2.0, 1e-9);
+}

@@ -1,0 +1,78 @@
+"""Aneurysm: maximum displacement equals Height, nothing moves beyond R, monotone falloff, chains."""
+import numpy as np
+
+import vesselmorph_testing as vt
+from paraview.simple import Aneurysm, IdealizedVessel, OutputPort, Stenosis
+
+vt.require_plugin()
+
+vessel = IdealizedVessel(Shape=0, Radius=1.0, Length=20.0, Resolution=48)
+surface = vt.fetch(vessel, 0)
+before = np.asarray(surface.Points)
+tris = vt.triangles(surface)
+centre = np.array([0.0, 0.0, 10.0])
+
+for height, radius, exponent in ((0.5, 3.0, 2.0), (2.0, 4.0, 1.5), (1.0, 2.5, 3.0)):
+    label = "H=%g R=%g lambda=%g" % (height, radius, exponent)
+    aneurysm = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1),
+                        Center=[0.2, -0.1, 10.0], Radius=radius, Exponent=exponent, Height=height)
+    out = vt.fetch(aneurysm, 0)
+    after = np.asarray(out.Points)
+    moved = np.linalg.norm(after - before, axis=1)
+    distance = np.linalg.norm(before - centre, axis=1)
+    vt.check_close(moved.max(), height, 1e-9 * height, "%s: maximum displacement = Height" % label)
+    vt.check(moved[distance >= radius].max() == 0.0, "%s: nothing moves at or beyond R" % label)
+    inside = (distance < radius) & (moved > 0)
+    order = np.argsort(distance[inside])
+    vt.check(np.all(np.diff(moved[inside][order]) <= 1e-9), "%s: displacement falls off monotonically" % label)
+    expected = height * (1 - distance[inside] / radius) ** exponent / (1 - distance.min() / radius) ** exponent
+    vt.check(np.allclose(moved[inside], expected, rtol=1e-6), "%s: falloff (1 - d/R)^lambda" % label)
+    radial = np.hypot(after[:, 0], after[:, 1]) - np.hypot(before[:, 0], before[:, 1])
+    vt.check(np.all(radial[inside] > 0), "%s: the wall moves outward" % label)
+    b, nm, inc = vt.edge_report(vt.triangles(out))
+    vt.check(b == 0 and nm == 0 and inc == 0 and np.array_equal(vt.triangles(out), tris),
+             "%s: same connectivity, watertight" % label)
+    c = vt.fetch(aneurysm, 1)
+    z = np.asarray(c.Points)[:, 2]
+    area = np.asarray(c.PointData["CenterlineSectionArea"])
+    k = np.argmin(np.abs(z - 10.0))
+    measured = vt.section_area(out, (0, 0, z[k]), (0, 0, 1)) / vt.section_area(surface, (0, 0, z[k]), (0, 0, 1))
+    vt.check_close(area[k] / area[0], measured, 0.03 * measured, "%s: centerline section area follows the wall" % label)
+
+# Saccular: no snapping, centre on the wall: one side bulges, the opposite side stays.
+sac = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[1.0, 0.0, 10.0],
+               SnapToCenterline=0, Radius=1.5, Exponent=2.0, Height=1.2)
+moved = np.linalg.norm(np.asarray(vt.fetch(sac, 0).Points) - before, axis=1)
+vt.check_close(moved.max(), 1.2, 1e-9, "saccular: maximum displacement = Height")
+vt.check(moved[before[:, 0] < -0.2].max() == 0.0, "saccular: the far side of the vessel does not move")
+
+# Chain aneurysm -> stenosis -> aneurysm (fusiform pair) on a bifurcation: topology and arrays survive.
+y = IdealizedVessel(Shape=2, Radius=1.0, Length=8.0, DaughterLength=8.0)
+ybefore = vt.fetch(y, 0)
+a1 = Aneurysm(Input=OutputPort(y, 0), Centerlines=OutputPort(y, 1), Center=[0, 0, 4], Radius=2.5, Height=0.8)
+s = Stenosis(Input=OutputPort(a1, 0), Centerlines=OutputPort(a1, 1), Center=[2.0, 0, 11.0], AreaReduction=50, Width=0.7)
+a2 = Aneurysm(Input=OutputPort(s, 0), Centerlines=OutputPort(s, 1), Center=[0, 0, 5.5], Radius=2.5, Height=0.8)
+chained = vt.fetch(a2, 0)
+b, nm, inc = vt.edge_report(vt.triangles(chained))
+vt.check(b == 0 and nm == 0 and inc == 0, "chain: watertight and oriented")
+vt.check(np.array_equal(vt.triangles(chained), vt.triangles(ybefore)), "chain: connectivity of the input")
+vt.check(np.array_equal(np.asarray(chained.CellData["ModelFaceID"]), np.asarray(ybefore.CellData["ModelFaceID"])),
+         "chain: ModelFaceID passed through")
+cl = vt.fetch(a2, 1)
+for array in ("BranchId", "BifurcationId", "Path", "CenterlineId", "GlobalNodeId", "CenterlineSectionArea"):
+    vt.check(cl.PointData[array] is not None, "chain: centerline array %s" % array)
+vt.check(vt.signed_volume(np.asarray(chained.Points), vt.triangles(chained)) >
+         vt.signed_volume(np.asarray(ybefore.Points), vt.triangles(ybefore)), "chain: two bulges add volume")
+
+# Bad parameters fail the request with a message.
+bad = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 10], Radius=-1.0)
+bad.UpdatePipeline()
+vt.check(bad.GetDataInformation().GetNumberOfPoints() == 0, "negative Radius is refused")
+far = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[50, 0, 10])
+far.UpdatePipeline()
+vt.check(far.GetDataInformation().GetNumberOfPoints() == 0, "a centre far from the vessel is refused")
+full = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 10], AreaReduction=100)
+full.UpdatePipeline()
+vt.check(full.GetDataInformation().GetNumberOfPoints() == 0, "a 100 % stenosis is refused")
+
+vt.finish()

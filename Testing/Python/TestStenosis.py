@@ -1,0 +1,94 @@
+"""Stenosis: exact area reduction at the centre, nothing moves beyond 4 sigma, arrays and topology kept."""
+import math
+
+import numpy as np
+
+import vesselmorph_testing as vt
+from paraview.simple import IdealizedVessel, OutputPort, Stenosis, VesselModel
+
+vt.require_plugin()
+
+vessel = IdealizedVessel(Shape=0, Radius=1.0, Length=20.0, Resolution=48)
+surface = vt.fetch(vessel, 0)
+before = np.asarray(surface.Points)
+tris = vt.triangles(surface)
+area_before = vt.section_area(surface, (0, 0, 10), (0, 0, 1))
+sigma = 1.5
+
+for p in (30, 50, 70, 90):
+    stenosis = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1),
+                        Center=[0.3, 0.2, 10.0], AreaReduction=p, Width=sigma)
+    out = vt.fetch(stenosis, 0)
+    after = np.asarray(out.Points)
+    ratio = vt.section_area(out, (0, 0, 10), (0, 0, 1)) / area_before
+    vt.check_close(ratio, 1 - p / 100.0, 0.02 * (1 - p / 100.0), "p=%d: section area ratio at the centre" % p)
+    moved = np.linalg.norm(after - before, axis=1)
+    far = np.abs(before[:, 2] - 10.0) > 4 * sigma
+    vt.check(moved[far].max() == 0.0, "p=%d: nothing moves beyond 4 sigma (max %.3g)" % (p, moved[far].max()))
+    # Monotone: the wall radius grows with distance from the centre.
+    radius = np.hypot(after[:, 0], after[:, 1])
+    wall = np.abs(np.hypot(before[:, 0], before[:, 1]) - 1.0) < 1e-9
+    order = np.argsort(np.abs(before[wall, 2] - 10.0))
+    vt.check(np.all(np.diff(radius[wall][order]) >= -1e-9), "p=%d: radius grows monotonically away from the centre" % p)
+    vt.check(np.array_equal(vt.triangles(out), tris), "p=%d: same cells and connectivity" % p)
+    b, nm, inc = vt.edge_report(vt.triangles(out))
+    vt.check(b == 0 and nm == 0 and inc == 0, "p=%d: output watertight and oriented" % p)
+    vt.check(vt.signed_volume(after, tris) > 0, "p=%d: no inversion (positive volume)" % p)
+    caps = np.asarray(out.CellData["ModelFaceID"]) > 1
+    cap_points = np.unique(tris[caps])
+    vt.check(np.array_equal(after[cap_points], before[cap_points]), "p=%d: caps untouched" % p)
+    c = vt.fetch(stenosis, 1)
+    z = np.asarray(c.Points)[:, 2]
+    centre = np.argmin(np.abs(z - 10.0))
+    area = np.asarray(c.PointData["CenterlineSectionArea"])
+    r = np.asarray(c.PointData["MaximumInscribedSphereRadius"])
+    vt.check_close(area[centre] / math.pi, 1 - p / 100.0, 0.02, "p=%d: centerline section area updated" % p)
+    vt.check_close(r[centre], math.sqrt(1 - p / 100.0), 0.02, "p=%d: centerline radius updated" % p)
+    vt.check(np.all(area[np.abs(z - 10) > 4 * sigma + 1] == area[0]), "p=%d: far centerline areas unchanged" % p)
+    for array in ("BranchId", "Path", "GlobalNodeId", "CenterlineId"):
+        vt.check(c.PointData[array] is not None, "p=%d: centerline array %s passed" % (p, array))
+
+# Cosine profile: zero beyond 2 sigma, same exact centre.
+cosine = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 10],
+                  AreaReduction=60, Width=sigma, Profile="Cosine")
+out = vt.fetch(cosine, 0)
+moved = np.linalg.norm(np.asarray(out.Points) - before, axis=1)
+vt.check(moved[np.abs(before[:, 2] - 10) > 2 * sigma].max() == 0.0, "cosine: nothing moves beyond 2 sigma")
+vt.check_close(vt.section_area(out, (0, 0, 10), (0, 0, 1)) / area_before, 0.4, 0.008, "cosine: area ratio")
+
+# Only the vessel the centre lies on: a stenosis on one daughter leaves the other alone.
+y = IdealizedVessel(Shape=2, Radius=1.0, Length=8.0, DaughterLength=8.0, BifurcationAngle=70.0)
+model = vt.fetch(VesselModel(Input=OutputPort(y, 0), Centerlines=OutputPort(y, 1)), 0)
+branch = np.asarray(model.PointData["BranchId"])
+ybefore = np.asarray(model.Points)
+ycentre = vt.fetch(y, 1)
+cpts, cb, cpath = (np.asarray(ycentre.Points), np.asarray(ycentre.PointData["BranchId"]),
+                   np.asarray(ycentre.PointData["Path"]))
+centre = cpts[np.flatnonzero(cb == 1)[np.argmin(np.abs(cpath[cb == 1] - 4.0))]]
+ys = Stenosis(Input=OutputPort(y, 0), Centerlines=OutputPort(y, 1), Center=list(centre), AreaReduction=75, Width=0.8)
+ymoved = np.linalg.norm(np.asarray(vt.fetch(ys, 0).Points) - ybefore, axis=1)
+vt.check(ymoved[branch == 2].max() == 0.0 and ymoved[branch == 0].max() == 0.0,
+         "bifurcation: trunk and other daughter untouched")
+vt.check(ymoved[branch == 1].max() > 0.3, "bifurcation: the stenosed daughter narrows")
+
+# A real model: SimVascular's aorto-iliac demo, 50 % at a point of the aorta.
+model_dir = vt.shared_data("models/sv_demo_aortoiliac")
+from paraview.simple import OpenDataFile  # noqa: E402
+real = OpenDataFile(model_dir + "/model_surface.vtp")
+lines = OpenDataFile(model_dir + "/centerlines.vtp")
+rc = vt.fetch(lines)
+rp = np.asarray(rc.Points)
+k = len(rp) // 4
+tangent = rp[k + 3] - rp[k - 3]
+tangent /= np.linalg.norm(tangent)
+real_before = vt.fetch(real)
+for p in (50, 70):
+    rs = Stenosis(Input=real, Centerlines=lines, Center=list(rp[k]), AreaReduction=p, Width=0.6)
+    ratio = vt.section_area(vt.fetch(rs, 0), rp[k], tangent) / vt.section_area(real_before, rp[k], tangent)
+    vt.check_close(ratio, 1 - p / 100.0, 0.02 * (1 - p / 100.0), "SimVascular demo: p=%d area ratio at the centre" % p)
+    out = vt.fetch(rs, 0)
+    vt.check(out.GetNumberOfPoints() == real_before.GetNumberOfPoints() and
+             out.CellData["ModelFaceID"] is not None and out.CellData["Normals"] is not None,
+             "SimVascular demo: points and arrays (ModelFaceID, Normals) kept")
+
+vt.finish()

@@ -1,0 +1,72 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="Aneurysm" class="vtkAneurysmFilter" label="Aneurysm">
+      <Documentation short_help="Bulge a vessel wall inside a sphere of influence."
+                     long_help="Wall vertices inside the sphere move along their normals with falloff (1 - |x - c| / R)^lambda.">
+        Wall vertices x with |x - c| &lt; R move outward along their smoothed, area-weighted
+        normal by Height * w / w_max, with w = (1 - |x - c| / R)^Exponent and w_max the weight
+        of the wall vertex nearest the centre, which therefore moves by exactly Height.
+        Vertices at or beyond R and the caps do not move. With Snap To Centerline (default) the
+        centre moves to the nearest centerline point and the bulge is fusiform; without, a centre
+        on or near the wall gives a saccular, lopsided bulge. Apply it again for compound shapes.
+        The output keeps the input's points, cells and arrays; the output centerlines carry the
+        new radius and CenterlineSectionArea.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Documentation>The vessel surface (closed and triangulated for simulation; open surfaces and polygons are accepted).</Documentation>
+      </InputProperty>
+      <InputProperty name="Centerlines" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1" />
+        <Documentation>The centerlines (SimVascular or VMTK convention). Connect output port 1 of another VesselMorph tool to chain edits.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="RadiusArray" command="SetInputArrayToProcess" number_of_elements="5"
+                            element_types="0 0 0 0 2" default_values="0 1 0 0 MaximumInscribedSphereRadius"
+                            label="Radius Array" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Centerlines" function="Input" /></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Centerline point array holding the lumen radius (MaximumInscribedSphereRadius or Radius when this one is missing; measured from the surface when there is none). Updated to the new lumen on the output.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties><Property name="Centerlines" function="Input" /></RequiredProperties>
+        </BoundsDomain>
+        <Documentation>Centre of the sphere of influence.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SnapToCenterline" command="SetSnapToCenterline" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Move the centre to the nearest centerline point (fusiform); off for a saccular bulge around a point near the wall.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="1e-9" />
+        <Documentation>Radius R of the sphere of influence, in model units.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Exponent" command="SetExponent" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0.001" max="100" />
+        <Documentation>Falloff exponent lambda: larger values give a more peaked bulge.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Height" command="SetHeight" number_of_elements="1" default_values="0.5">
+        <Documentation>Largest outward wall displacement (model units), reached by the wall point nearest the centre; negative values dent the wall.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ControlPointSpacing" command="SetControlPointSpacing" number_of_elements="1"
+                            default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="100" />
+        <Documentation>Control-point spacing of the vessel model, in multiples of the branch's mean radius.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Sphere of Influence" panel_widget="InteractiveSphere">
+        <Property function="Center" name="Center" />
+        <Property function="Radius" name="Radius" />
+      </PropertyGroup>
+      <OutputPort name="Surface" index="0" />
+      <OutputPort name="Centerlines" index="1" />
+      <Hints>
+        <ShowInMenu category="VesselMorph" />
+        <Visibility replace_input="1" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
