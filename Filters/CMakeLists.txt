@@ -1,6 +1,7 @@
 set(classes
   vtkAneurysmFilter
   vtkStenosisFilter
+  vtkTortuosityFilter
   vtkVesselMorphFilter
   vtkIdealizedVesselSource
   vtkVesselModelFilter

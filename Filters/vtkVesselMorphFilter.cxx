@@ -88,6 +88,36 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   }
 }
 
+/** Turns every 3-component point array named like a direction (normals, tangents, binormals). */
+void rotateDirectionArrays(vtkPointData* pd, const std::vector<Eigen::Matrix3d>& rotations)
+{
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    const std::string name = array && array->GetName() ? array->GetName() : "";
+    if (!array || array->GetNumberOfComponents() != 3 ||
+      (name.find("Normal") == std::string::npos && name.find("Tangent") == std::string::npos &&
+        name.find("Binormal") == std::string::npos))
+    {
+      continue;
+    }
+    std::vector<Eigen::Vector3d> turned(array->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      Eigen::Vector3d v;
+      array->GetTuple(i, v.data());
+      turned[i] = rotations[i] * v;
+    }
+    const bool active = array == pd->GetNormals();
+    auto copy = vectorArrayLike(array, turned);
+    pd->AddArray(copy);
+    if (active)
+    {
+      pd->SetNormals(copy);
+    }
+  }
+}
+
 /** A copy of `like` (or a new double array named `name`) with value(i) per point. */
 template <class Value>
 vtkSmartPointer<vtkDataArray> scalarArray(vtkDataArray* like, const char* name, vtkIdType n, Value value)
@@ -195,10 +225,17 @@ int vtkVesselMorphFilter::RequestData(
       options.controlPointSpacing = this->ControlPointSpacing;
       model->Tree = vesselmorph::buildVesselTree(centerlines, radius, &model->Mesh, options);
       model->Binding = vesselmorph::SurfaceBinding::bind(model->Tree, model->Mesh);
+      model->CenterlinePoints.resize(centerlines->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < centerlines->GetNumberOfPoints(); ++i)
+      {
+        centerlines->GetPoint(i, model->CenterlinePoints[i].data());
+      }
       model->SurfaceTime = surface->GetMTime();
       model->CenterlinesTime = centerlines->GetMTime();
       model->RadiusArray = radiusName;
       model->ControlPointSpacing = this->ControlPointSpacing;
+      static unsigned long generation = 0;
+      model->Generation = ++generation;
       this->Model = std::move(model);
     }
     this->UpdateProgress(0.3);
@@ -230,8 +267,26 @@ int vtkVesselMorphFilter::RequestData(
 
     centerlinesOutput->ShallowCopy(centerlines);
     const auto& where = model.Tree.inputLocations();
-    const auto changes = vesselmorph::sectionChanges(model.Tree, model.Binding, where, model.Mesh, points);
     const vtkIdType n = centerlines->GetNumberOfPoints();
+    std::vector<vesselmorph::SectionChange> changes(n);
+    if (result.CenterlinePoints.empty())
+    {
+      changes = vesselmorph::sectionChanges(model.Tree, model.Binding, where, model.Mesh, points);
+    }
+    else
+    {
+      // The skeleton itself moved, and its sections with it, rigidly: move the points and turn
+      // the direction arrays; radii and areas stay.
+      vtkNew<vtkPoints> skeleton;
+      skeleton->SetDataType(centerlines->GetPoints()->GetDataType());
+      skeleton->SetNumberOfPoints(n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        skeleton->SetPoint(i, result.CenterlinePoints[i].data());
+      }
+      centerlinesOutput->SetPoints(skeleton);
+      rotateDirectionArrays(centerlinesOutput->GetPointData(), result.CenterlineRotations);
+    }
     vtkDataArray* area = centerlines->GetPointData()->GetArray("CenterlineSectionArea");
     auto oldRadius = [&](vtkIdType i) {
       return radius ? radius->GetComponent(i, 0) : model.Tree.radius(where[i].branch, where[i].s);

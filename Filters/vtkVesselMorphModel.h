@@ -19,17 +19,25 @@ struct vtkVesselMorphModel
   vesselmorph::VesselTree Tree;
   vesselmorph::SurfaceMesh Mesh;
   vesselmorph::SurfaceBinding Binding;
+  std::vector<vesselmorph::Vec3> CenterlinePoints; // the input centerline's points
   // What the model was built from.
   vtkMTimeType SurfaceTime = 0;
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
+  /** Distinguishes successive models, so that tools can cache what they derive from one. */
+  unsigned long Generation = 0;
 };
 
-/** @brief What a morph produced: the new surface points. */
+/**
+ * @brief What a morph produced: the new surface points and, for tools that move the skeleton,
+ * the new centerline points with the rotation of each (applied to its direction arrays).
+ */
 struct vtkVesselMorphResult
 {
   std::vector<vesselmorph::Vec3> Points;
+  std::vector<vesselmorph::Vec3> CenterlinePoints;
+  std::vector<Eigen::Matrix3d> CenterlineRotations;
 };
 
 #endif

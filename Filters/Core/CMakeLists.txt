@@ -5,7 +5,10 @@ add_library(VesselMorphCore STATIC
   SurfaceBinding.cxx
   IdealizedVessel.cxx
   MeshTopology.cxx
-  LumenMorphs.cxx)
+  LumenMorphs.cxx
+  OrientedParticles.cxx
+  Skinning.cxx
+  Tortuosity.cxx)
 target_include_directories(VesselMorphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)
 target_compile_options(VesselMorphCore PRIVATE -Wall -Wextra)

@@ -1,0 +1,70 @@
+#ifndef vesselmorph_OrientedParticles_h
+#define vesselmorph_OrientedParticles_h
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace vesselmorph
+{
+/** @brief Parameters of the oriented-particles simulation. */
+struct ParticleParameters
+{
+  int iterations = 4;      // shape-matching rounds per time step
+  double stiffness = 0.8;  // fraction of the way to the goal per round, (0, 1]
+  double damping = 0.2;    // fraction of the velocity removed per step, [0, 1]
+  /** Radius of each particle's ellipsoid (a sphere), relative to the mean neighbour distance. */
+  double particleSize = 0.3;
+};
+
+/**
+ * @class OrientedParticles
+ * @brief Oriented Particles (Mueller & Chentanez 2011) on the centerline's control points.
+ *
+ * Every particle and its neighbours (two along a branch, three at a junction) form a
+ * shape-matching cluster (Mueller et al. 2005): each round finds the rotation that best maps
+ * the cluster's rest shape onto its current positions — the particles' own orientations enter
+ * the moment matrix, so a straight, 3-point cluster still has a defined twist — and moves each
+ * member toward its goal by the stiffness. Pinned particles and the dragged handle keep the
+ * positions they are given. Deterministic: the same inputs give the same result.
+ */
+class OrientedParticles
+{
+public:
+  OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vector<std::vector<int>> neighbours,
+    std::vector<bool> pinned, const ParticleParameters& parameters);
+
+  /** One time step with particle `handle` (-1 for none) held at `handlePosition`. */
+  void step(int handle, const Eigen::Vector3d& handlePosition);
+
+  const std::vector<Eigen::Vector3d>& positions() const { return Positions; }
+  const std::vector<Eigen::Vector3d>& rest() const { return Rest; }
+  const std::vector<Eigen::Vector3d>& velocities() const { return Velocities; }
+  /** Each particle's rotation from its rest orientation. */
+  const std::vector<Eigen::Matrix3d>& rotations() const { return Rotations; }
+  /** Sets the current state (for tests and to resume). */
+  void setState(std::vector<Eigen::Vector3d> positions, std::vector<Eigen::Vector3d> velocities,
+    std::vector<Eigen::Matrix3d> rotations);
+  /** Kinetic energy 1/2 sum |v|^2 (unit masses). */
+  double kineticEnergy() const;
+
+private:
+  Eigen::Matrix3d matchCluster(int i, const std::vector<Eigen::Vector3d>& current, Eigen::Vector3d& centre,
+    Eigen::Vector3d& restCentre) const;
+
+  std::vector<Eigen::Vector3d> Rest;
+  std::vector<std::vector<int>> Clusters; // particle i and its neighbours
+  std::vector<bool> Pinned;
+  ParticleParameters Parameters;
+  double SphereTerm = 0.0; // a^2 / 5: the moment of a unit-mass sphere of radius a
+  std::vector<Eigen::Vector3d> Positions;
+  std::vector<Eigen::Vector3d> Velocities;
+  std::vector<Eigen::Matrix3d> Rotations;
+};
+
+/** The rotation of the polar decomposition of A (nearest proper rotation). */
+Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A);
+}
+
+#endif

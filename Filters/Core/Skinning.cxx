@@ -1,0 +1,114 @@
+#include "Skinning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace vesselmorph
+{
+std::vector<VertexWeights> skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
+  const std::vector<Eigen::Vector3d>& points, int bonesPerVertex, double exponent)
+{
+  const auto& controls = tree.controlPoints();
+  const auto& vertices = binding.vertices();
+  std::vector<VertexWeights> result(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const auto& v = vertices[i];
+    auto& out = result[i];
+    if (v.cap >= 0)
+    {
+      const int node = binding.caps()[v.cap].node;
+      const auto& ids = tree.branchControlPoints(v.branch);
+      out.bones = { controls[ids.front()].node == node ? ids.front() : ids.back() };
+      out.weights = { 1.0 };
+      continue;
+    }
+    // The nearest bones of the vertex's own branch: never those of a vessel that is near in space.
+    const auto& ids = tree.branchControlPoints(v.branch);
+    std::vector<std::pair<double, int>> candidates;
+    candidates.reserve(ids.size());
+    for (int id : ids)
+    {
+      candidates.push_back({ (points[i] - controls[id].position).norm(), id });
+    }
+    const size_t k = std::min<size_t>(static_cast<size_t>(std::max(1, bonesPerVertex)), candidates.size());
+    std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());
+    double sum = 0.0;
+    for (size_t j = 0; j < k; ++j)
+    {
+      const double w = std::pow(1.0 / std::max(candidates[j].first, 1e-12), exponent);
+      out.bones.push_back(candidates[j].second);
+      out.weights.push_back(w);
+      sum += w;
+    }
+    for (double& w : out.weights)
+    {
+      w /= sum;
+    }
+  }
+  return result;
+}
+
+namespace
+{
+/** Unit dual quaternion (real, dual) of a rigid motion x -> R x + t. */
+struct DualQuaternion
+{
+  Eigen::Quaterniond real;
+  Eigen::Quaterniond dual;
+};
+
+DualQuaternion toDualQuaternion(const BoneTransform& bone)
+{
+  // x -> R (x - rest) + position  ==  R x + (position - R rest)
+  const Eigen::Quaterniond r(bone.rotation);
+  const Eigen::Vector3d t = bone.position - bone.rotation * bone.rest;
+  const Eigen::Quaterniond tq(0.0, t.x(), t.y(), t.z());
+  Eigen::Quaterniond d = tq * r;
+  d.coeffs() *= 0.5;
+  return { r, d };
+}
+}
+
+std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<VertexWeights>& weights, const std::vector<BoneTransform>& bones, SkinningMethod method)
+{
+  std::vector<Eigen::Vector3d> result(points.size());
+  if (method == SkinningMethod::LinearBlend)
+  {
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      Eigen::Vector3d x = Eigen::Vector3d::Zero();
+      for (size_t j = 0; j < weights[i].bones.size(); ++j)
+      {
+        x += weights[i].weights[j] * bones[weights[i].bones[j]].apply(points[i]);
+      }
+      result[i] = x;
+    }
+    return result;
+  }
+  std::vector<DualQuaternion> dq(bones.size());
+  std::transform(bones.begin(), bones.end(), dq.begin(), toDualQuaternion);
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
+    const auto& first = dq[weights[i].bones.front()].real;
+    for (size_t j = 0; j < weights[i].bones.size(); ++j)
+    {
+      const auto& q = dq[weights[i].bones[j]];
+      // Blend in the hemisphere of the first bone: q and -q are the same rotation.
+      const double sign = q.real.coeffs().dot(first.coeffs()) < 0.0 ? -1.0 : 1.0;
+      real += sign * weights[i].weights[j] * q.real.coeffs();
+      dual += sign * weights[i].weights[j] * q.dual.coeffs();
+    }
+    const double norm = real.norm();
+    Eigen::Quaterniond r(real / norm), d(dual / norm);
+    // Translation t = 2 d r*, rotation r.
+    const Eigen::Quaterniond tq = d * r.conjugate();
+    const Eigen::Vector3d t = 2.0 * tq.vec();
+    result[i] = r * points[i] + t;
+  }
+  return result;
+}
+}

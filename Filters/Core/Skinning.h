@@ -1,0 +1,48 @@
+#ifndef vesselmorph_Skinning_h
+#define vesselmorph_Skinning_h
+
+#include "SurfaceBinding.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace vesselmorph
+{
+/** @brief A bone's rigid motion: x -> rotation * (x - rest) + position. */
+struct BoneTransform
+{
+  Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return rotation * (x - rest) + position; }
+};
+
+/** @brief The bones and weights of one vertex (weights sum to 1). */
+struct VertexWeights
+{
+  std::vector<int> bones;
+  std::vector<double> weights;
+};
+
+enum class SkinningMethod
+{
+  LinearBlend = 0,
+  DualQuaternion = 1
+};
+
+/**
+ * Weights of every surface vertex: its `bonesPerVertex` nearest control points of its own
+ * branch (the branch's end nodes included), weighted by (1/d)^exponent and normalised; a cap
+ * vertex takes the single control point of the end its cap closes, so the cap moves rigidly.
+ */
+std::vector<VertexWeights> skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
+  const std::vector<Eigen::Vector3d>& points, int bonesPerVertex, double exponent);
+
+/** New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008). */
+std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<VertexWeights>& weights, const std::vector<BoneTransform>& bones, SkinningMethod method);
+}
+
+#endif
