@@ -1,0 +1,251 @@
+// Unit tests of the Oriented Particles core and of skinning.
+#include "IdealizedVessel.h"
+#include "Tortuosity.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace vesselmorph;
+
+namespace
+{
+struct Chain
+{
+  std::vector<Eigen::Vector3d> rest;
+  std::vector<std::vector<int>> neighbours;
+};
+
+/** A gently curved chain of n particles, one unit apart. */
+Chain chain(int n)
+{
+  Chain c;
+  for (int i = 0; i < n; ++i)
+  {
+    c.rest.emplace_back(0.05 * i * i, 0.0, static_cast<double>(i));
+    c.neighbours.push_back({});
+    if (i > 0)
+    {
+      c.neighbours[i].push_back(i - 1);
+      c.neighbours[i - 1].push_back(i);
+    }
+  }
+  return c;
+}
+
+Eigen::Matrix3d someRotation()
+{
+  return Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+}
+
+double maxError(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b)
+{
+  double e = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    e = std::max(e, (a[i] - b[i]).norm());
+  }
+  return e;
+}
+}
+
+TEST(OrientedParticles, RestStateIsAFixedPoint)
+{
+  const auto c = chain(12);
+  OrientedParticles particles(c.rest, c.neighbours, std::vector<bool>(12, false), {});
+  for (int k = 0; k < 20; ++k)
+  {
+    particles.step(-1, Eigen::Vector3d::Zero());
+  }
+  EXPECT_LT(maxError(particles.positions(), c.rest), 1e-12);
+  EXPECT_LT(particles.kineticEnergy(), 1e-24);
+}
+
+TEST(OrientedParticles, RigidMotionOfAFreeChainIsKept)
+{
+  const auto c = chain(10);
+  OrientedParticles particles(c.rest, c.neighbours, std::vector<bool>(10, false), {});
+  const Eigen::Matrix3d R = someRotation();
+  const Eigen::Vector3d t(1.0, -2.0, 0.5);
+  std::vector<Eigen::Vector3d> moved;
+  for (const auto& x : c.rest)
+  {
+    moved.push_back(R * x + t);
+  }
+  particles.setState(moved, std::vector<Eigen::Vector3d>(10, Eigen::Vector3d::Zero()),
+    std::vector<Eigen::Matrix3d>(10, R));
+  for (int k = 0; k < 10; ++k)
+  {
+    particles.step(-1, Eigen::Vector3d::Zero());
+  }
+  EXPECT_LT(maxError(particles.positions(), moved), 1e-9);
+  for (const auto& rotation : particles.rotations())
+  {
+    EXPECT_LT((rotation - R).norm(), 1e-9);
+  }
+}
+
+TEST(OrientedParticles, PinnedPointsStayAndTheHandleFollows)
+{
+  const auto c = chain(11);
+  std::vector<bool> pinned(11, false);
+  pinned[0] = pinned[10] = true;
+  OrientedParticles particles(c.rest, c.neighbours, pinned, {});
+  const Eigen::Vector3d target = c.rest[5] + Eigen::Vector3d(3.0, 1.0, 0.0);
+  for (const auto& p : straightPath(c.rest[5], target, 10))
+  {
+    particles.step(5, p);
+  }
+  for (int k = 0; k < 30; ++k) // relax with the handle held
+  {
+    particles.step(5, target);
+  }
+  EXPECT_EQ(particles.positions()[0], c.rest[0]);
+  EXPECT_EQ(particles.positions()[10], c.rest[10]);
+  EXPECT_LT((particles.positions()[5] - target).norm(), 1e-12);
+  // The neighbours follow the handle: the chain bends rather than tearing. Pinned at both ends,
+  // each half must stretch from about 5 to about 5.9 units: links average about 1.18, the ones
+  // next to the constraints stretch most.
+  EXPECT_GT(particles.positions()[4].x(), c.rest[4].x() + 1.5);
+  for (int i = 0; i < 10; ++i)
+  {
+    EXPECT_LT((particles.positions()[i + 1] - particles.positions()[i]).norm(), 1.6) << "link " << i;
+  }
+}
+
+TEST(OrientedParticles, DampingRemovesEnergy)
+{
+  const auto c = chain(15);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> kick(0.0, 0.3);
+  std::vector<Eigen::Vector3d> velocities(15);
+  for (auto& v : velocities)
+  {
+    v = Eigen::Vector3d(kick(rng), kick(rng), kick(rng));
+  }
+  auto energyAfter = [&](double damping, int steps, bool monotone) {
+    ParticleParameters parameters;
+    parameters.damping = damping;
+    OrientedParticles particles(c.rest, c.neighbours, std::vector<bool>(15, false), parameters);
+    particles.setState(c.rest, velocities, std::vector<Eigen::Matrix3d>(15, Eigen::Matrix3d::Identity()));
+    double previous = particles.kineticEnergy();
+    for (int k = 0; k < steps; ++k)
+    {
+      particles.step(-1, Eigen::Vector3d::Zero());
+      if (monotone)
+      {
+        EXPECT_LE(particles.kineticEnergy(), previous * (1.0 + 1e-9)) << "step " << k;
+      }
+      previous = particles.kineticEnergy();
+    }
+    return previous;
+  };
+  double initial = 0.0;
+  for (const auto& v : velocities)
+  {
+    initial += 0.5 * v.squaredNorm();
+  }
+  EXPECT_LT(energyAfter(0.2, 60, true), 1e-3 * initial);
+  EXPECT_LT(energyAfter(0.5, 20, true), energyAfter(0.1, 20, false));
+}
+
+TEST(OrientedParticles, Deterministic)
+{
+  const auto c = chain(9);
+  std::vector<bool> pinned(9, false);
+  pinned[0] = true;
+  auto run = [&]() {
+    OrientedParticles particles(c.rest, c.neighbours, pinned, {});
+    for (const auto& p : straightPath(c.rest[8], c.rest[8] + Eigen::Vector3d(2, 2, 0), 7))
+    {
+      particles.step(8, p);
+    }
+    return particles.positions();
+  };
+  EXPECT_EQ(run(), run());
+}
+
+namespace
+{
+struct Tube
+{
+  SurfaceMesh mesh;
+  VesselTree tree;
+  SurfaceBinding binding;
+};
+
+Tube tube()
+{
+  VesselParameters p;
+  p.length = 12.0;
+  p.resolution = 24;
+  const auto c = idealizedCenterline(p);
+  Tube t;
+  t.mesh = sweptTube(c, p.resolution);
+  CenterlineInput input{ c.points, {}, c.radius };
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  t.tree = VesselTree::fromCenterlines(input);
+  t.binding = SurfaceBinding::bind(t.tree, t.mesh);
+  return t;
+}
+}
+
+TEST(Skinning, WeightsArePartitionsOfUnityAndCapsUseOneBone)
+{
+  const auto t = tube();
+  const auto weights = skinningWeights(t.tree, t.binding, t.mesh.points, 4, 2.0);
+  for (size_t i = 0; i < weights.size(); ++i)
+  {
+    double sum = 0.0;
+    for (double w : weights[i].weights)
+    {
+      EXPECT_GE(w, 0.0);
+      sum += w;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+    EXPECT_EQ(weights[i].bones.size(), t.binding.vertices()[i].cap >= 0 ? 1u : 4u);
+  }
+}
+
+TEST(Skinning, RigidBoneMotionMovesVerticesRigidly)
+{
+  const auto t = tube();
+  const auto weights = skinningWeights(t.tree, t.binding, t.mesh.points, 4, 2.0);
+  const Eigen::Matrix3d R = someRotation();
+  const Eigen::Vector3d shift(0.3, 4.0, -1.0);
+  std::vector<BoneTransform> bones;
+  for (const auto& cp : t.tree.controlPoints())
+  {
+    bones.push_back({ cp.position, R * cp.position + shift, R });
+  }
+  for (auto method : { SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion })
+  {
+    const auto moved = skin(t.mesh.points, weights, bones, method);
+    for (size_t i = 0; i < moved.size(); ++i)
+    {
+      EXPECT_LT((moved[i] - (R * t.mesh.points[i] + shift)).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(Tortuosity, HandleErrors)
+{
+  const auto t = tube();
+  std::vector<bool> all(t.tree.controlPoints().size(), true);
+  EXPECT_THROW(handleControlPoint(t.tree, all, Eigen::Vector3d(0, 0, 6)), InputError);
+  const auto pinned = pinnedControlPoints(t.tree, {});
+  // Grabbing the inlet itself would silently drag its neighbour.
+  EXPECT_THROW(handleControlPoint(t.tree, pinned, Eigen::Vector3d(0, 0, 0)), InputError);
+  EXPECT_THROW(handleControlPoint(t.tree, pinned, Eigen::Vector3d(0, std::nan(""), 0)), InputError);
+  const int handle = handleControlPoint(t.tree, pinned, Eigen::Vector3d(0.2, 0, 6.1));
+  EXPECT_NEAR(t.tree.controlPoints()[handle].position.z(), 6.0, 1e-9);
+  PinOptions bad;
+  bad.extra = { 1000 };
+  EXPECT_THROW(pinnedControlPoints(t.tree, bad), InputError);
+  DragParameters drag;
+  drag.handle = handle;
+  EXPECT_THROW(simulateDrag(t.tree, pinned, drag), InputError); // no step
+}
