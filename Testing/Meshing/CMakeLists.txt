@@ -2,7 +2,8 @@
 # script loads the plugin from PV_PLUGIN_PATH and exits 0 (pass), 1 (fail) or 125 (skipped:
 # shared data absent). The helpers are Testing/Python/vesselmorph_testing.py.
 set(meshing_tests
-  TestVesselQuality)
+  TestVesselQuality
+  TestVolumeMesh)
 
 foreach (test IN LISTS meshing_tests)
   add_test(NAME "Meshing.${test}"
