@@ -3,7 +3,8 @@
 # shared data absent). The helpers are Testing/Python/vesselmorph_testing.py.
 set(meshing_tests
   TestVesselQuality
-  TestVolumeMesh)
+  TestVolumeMesh
+  TestSimVascularExport)
 
 foreach (test IN LISTS meshing_tests)
   add_test(NAME "Meshing.${test}"

@@ -82,3 +82,69 @@ class CapturedErrors:
 
 def fetch(proxy, port=0):
     return dsa.WrapDataObject(sm.Fetch(proxy, idx=port))
+
+
+def read_xml(path):
+    """A .vtu/.vtp read with VTK's own XML readers (not the plugin's: the files must not need them)."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
+    reader = vtkXMLUnstructuredGridReader() if path.endswith(".vtu") else vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return dsa.WrapDataObject(reader.GetOutput())
+
+
+def check_mesh_complete(folder, expected_faces, check, label):
+    """Reads a mesh-complete folder back and checks what SimVascular relies on.
+
+    expected_faces: {face name: (ModelFaceID, is_wall)}. Returns (volume mesh, exterior).
+    """
+    import os
+    names = sorted(f[:-4] for f in os.listdir(os.path.join(folder, "mesh-surfaces")))
+    check(names == sorted(expected_faces), "%s: mesh-surfaces %s" % (label, names))
+    leftovers = [f for _, _, files in os.walk(folder) for f in files if f.endswith(".part")]
+    check(not leftovers, "%s: no temporary files left (%s)" % (label, leftovers))
+    mesh = read_xml(os.path.join(folder, "mesh-complete.mesh.vtu"))
+    exterior = read_xml(os.path.join(folder, "mesh-complete.exterior.vtp"))
+    walls = read_xml(os.path.join(folder, "walls_combined.vtp"))
+    points = np.asarray(mesh.Points)
+    tets = tetrahedra(mesh)
+    check(len(tets) > 0 and tet_volumes(points, tets).min() > 0, "%s: %d tetrahedra read back, all positive" % (label, len(tets)))
+    check(np.array_equal(np.asarray(mesh.PointData["GlobalNodeID"]), np.arange(1, len(points) + 1)) and
+          np.array_equal(np.asarray(mesh.CellData["GlobalElementID"]), np.arange(1, len(tets) + 1)),
+          "%s: volume GlobalNodeID and GlobalElementID are 1..N, 1..M" % label)
+
+    def global_triangles(surface):
+        # Connectivity in volume node numbers: comparable across files.
+        nodes = np.asarray(surface.PointData["GlobalNodeID"])
+        local = vtk_to_numpy(surface.VTKObject.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+        check(np.array_equal(points[nodes - 1], np.asarray(surface.Points)),
+              "%s: GlobalNodeID of %d surface points names the volume point at the same place" % (label, len(nodes)))
+        return nodes[local]
+
+    ext = global_triangles(exterior)
+    faces, owner = boundary_faces(tets)
+    check(np.array_equal(np.unique(np.sort(ext, axis=1), axis=0), np.unique(np.sort(faces, axis=1), axis=0) + 1),
+          "%s: the exterior is exactly the boundary of the tetrahedra (%d faces)" % (label, len(ext)))
+    elements = np.asarray(exterior.CellData["GlobalElementID"]) - 1
+    check(all(set(ext[f] - 1) <= set(tets[elements[f]]) for f in range(len(ext))),
+          "%s: each exterior face's GlobalElementID is the tetrahedron it bounds" % label)
+    directed = np.concatenate([ext[:, [0, 1]], ext[:, [1, 2]], ext[:, [2, 0]]])
+    _, counts = np.unique(np.sort(directed, axis=1), axis=0, return_counts=True)
+    check(np.all(counts == 2), "%s: exterior watertight (every edge in two faces)" % label)
+    face_ids = np.asarray(exterior.CellData["ModelFaceID"])
+    total = 0
+    for name, (face_id, is_wall) in expected_faces.items():
+        part = read_xml(os.path.join(folder, "mesh-surfaces", name + ".vtp"))
+        ids = np.asarray(part.CellData["ModelFaceID"])
+        tris = global_triangles(part)
+        check(len(ids) == np.sum(face_ids == face_id) and np.all(ids == face_id),
+              "%s: %s.vtp holds the %d faces of ModelFaceID %d" % (label, name, len(ids), face_id))
+        check(part.CellData["GlobalElementID"] is not None, "%s: %s.vtp has GlobalElementID" % (label, name))
+        total += len(tris)
+    check(total == len(ext), "%s: the face files partition the exterior (%d of %d)" % (label, total, len(ext)))
+    wall_ids = [face_id for face_id, is_wall in expected_faces.values() if is_wall]
+    wall_faces = global_triangles(walls)
+    check(len(wall_faces) == np.sum(np.isin(face_ids, wall_ids)) and
+          np.all(np.isin(np.asarray(walls.CellData["ModelFaceID"]), wall_ids)),
+          "%s: walls_combined.vtp holds the %d wall faces" % (label, len(wall_faces)))
+    return mesh, exterior

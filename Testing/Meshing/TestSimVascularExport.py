@@ -1,0 +1,45 @@
+"""SimVascularMeshWriter: a mesh-complete folder of an idealized bifurcation, read back file by file."""
+import os
+import shutil
+
+import numpy as np
+
+import meshing_testing as mt
+import vesselmorph_testing as vt
+from paraview import servermanager as sm
+from paraview.simple import IdealizedVessel, OutputPort, VolumeMesh
+
+vt.require_plugin()
+
+y = IdealizedVessel(Shape=2, Radius=1.0, Length=6.0, DaughterLength=6.0, Resolution=16)
+mesh = VolumeMesh(Input=OutputPort(y, 0), MaximumEdgeSize=0.6)
+folder = os.path.join(vt.output_dir(), "SimVascularExport", "mesh-complete")
+shutil.rmtree(os.path.dirname(folder), ignore_errors=True)
+
+writer = sm.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0), Surface=OutputPort(mesh, 1), FileName=folder)
+writer.UpdatePipeline()
+# No model file: planar faces are caps, the curved one the wall.
+expected = {"wall_1": (1, True), "cap_2": (2, False), "cap_3": (3, False), "cap_4": (4, False)}
+volume, exterior = mt.check_mesh_complete(folder, expected, vt.check, "bifurcation")
+grid = mt.fetch(mesh, 0)
+vt.check(volume.GetNumberOfCells() == grid.GetNumberOfCells() and
+         np.array_equal(np.asarray(volume.Points), np.asarray(grid.Points)), "bifurcation: the written mesh is VolumeMesh's")
+
+# The original surface (not VolumeMesh's boundary output) works as the Surface input too.
+folder2 = os.path.join(vt.output_dir(), "SimVascularExport", "from-surface")
+writer2 = sm.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0), Surface=OutputPort(y, 0), FileName=folder2)
+writer2.UpdatePipeline()
+_, exterior2 = mt.check_mesh_complete(folder2, expected, vt.check, "from the surface")
+vt.check(np.array_equal(np.asarray(exterior2.PointData["GlobalNodeID"]), np.asarray(exterior.PointData["GlobalNodeID"])),
+         "from the surface: same GlobalNodeID as from VolumeMesh's boundary")
+
+# A surface that is not the mesh's boundary is refused, and nothing is written.
+other = IdealizedVessel(Shape=0, Radius=1.0, Length=6.0, Resolution=16)
+folder3 = os.path.join(vt.output_dir(), "SimVascularExport", "mismatch")
+with mt.CapturedErrors() as errors:
+    bad = sm.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0), Surface=OutputPort(other, 0), FileName=folder3)
+    bad.UpdatePipeline()
+vt.check("SimVascular export" in errors.text and not os.path.exists(folder3),
+         "mismatched surface: refused, nothing written (%s)" % errors.text.strip().splitlines()[-1:])
+
+vt.finish()
