@@ -1,13 +1,14 @@
 """VesselMorph demo on a built-in idealized Y bifurcation.
 
-Builds the vessel and its model, applies an aneurysm on the trunk and a 60 % stenosis on one
-daughter (chained), and writes the surfaces, centerlines and pictures. Run by ./demo.sh (pvpython
+Builds the vessel and its model, then chains the three svMorph tools: a tortuosity drag that
+bends the trunk, a saccular aneurysm on the outside of the bend (the paper's lopsided case) and
+a 60 % stenosis on one daughter; writes the surfaces, centerlines and pictures. Run by ./demo.sh (pvpython
 with the plugin on PV_PLUGIN_PATH); writes into $VESSELMORPH_DEMO_OUTPUT (default ./demo-output).
 """
 import os
 
 from paraview.simple import (Aneurysm, ColorBy, CreateView, Delete, GetColorTransferFunction, IdealizedVessel,
-                             OutputPort, SaveData, SaveScreenshot, Show, Stenosis, Tube, VesselModel)
+                             OutputPort, SaveData, SaveScreenshot, Show, Stenosis, Tortuosity, Tube, VesselModel)
 
 out = os.environ.get("VESSELMORPH_DEMO_OUTPUT", os.path.abspath("demo-output"))
 os.makedirs(out, exist_ok=True)
@@ -46,9 +47,11 @@ SaveData(os.path.join(out, "centerlines.vtp"), proxy=OutputPort(vessel, 1))
 SaveData(os.path.join(out, "control-points.vtp"), proxy=OutputPort(model, 2))
 picture(OutputPort(model, 0), OutputPort(model, 1), "vessel-model.png", True, OutputPort(model, 2))
 
-# Chained edits: a fusiform aneurysm on the trunk, then a 60 % stenosis on the right daughter.
-aneurysm = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 4],
-                    Radius=3.0, Exponent=2.0, Height=0.8)
+# Chained edits: bend the trunk, bulge the outside of the bend, narrow the right daughter.
+bend = Tortuosity(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), HandlePosition=[0, 0, 4],
+                  TargetPosition=[-1.5, 0, 4])
+aneurysm = Aneurysm(Input=OutputPort(bend, 0), Centerlines=OutputPort(bend, 1), Center=[-2.5, 0, 4],
+                    SnapToCenterline=0, Radius=2.5, Exponent=2.0, Height=1.2)
 stenosis = Stenosis(Input=OutputPort(aneurysm, 0), Centerlines=OutputPort(aneurysm, 1), Center=[2.0, 0, 11.5],
                     AreaReduction=60, Width=0.8)
 SaveData(os.path.join(out, "morphed-surface.vtp"), proxy=OutputPort(stenosis, 0))

@@ -24,20 +24,34 @@ std::vector<VertexWeights> skinningWeights(const VesselTree& tree, const Surface
       out.weights = { 1.0 };
       continue;
     }
-    // The nearest bones of the vertex's own branch: never those of a vessel that is near in space.
+    // The nearest bones of the vertex's own branch (never those of a vessel that is near in
+    // space), by arc length from the vertex's projection, as if the vertex sat half a radius from
+    // the centerline: at a junction the vertices of every branch then follow the junction's bone,
+    // and the seams between branches stay together.
     const auto& ids = tree.branchControlPoints(v.branch);
+    const double L = tree.branches()[v.branch].length();
+    const double offset = 0.5 * tree.radius(v.branch, v.s);
     std::vector<std::pair<double, int>> candidates;
     candidates.reserve(ids.size());
-    for (int id : ids)
+    for (size_t k = 0; k < ids.size(); ++k)
     {
-      candidates.push_back({ (points[i] - controls[id].position).norm(), id });
+      const double s = k == 0 ? 0.0 : k + 1 == ids.size() ? L : controls[ids[k]].s;
+      candidates.push_back({ std::hypot(v.s - s, offset), ids[k] });
     }
+    // Inverse-distance weights minus that of the next-nearest bone: a weight reaches zero just
+    // where its bone leaves the nearest set, so vertices move continuously along the vessel.
     const size_t k = std::min<size_t>(static_cast<size_t>(std::max(1, bonesPerVertex)), candidates.size());
-    std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());
+    const size_t sorted = std::min(k + 1, candidates.size());
+    std::partial_sort(candidates.begin(), candidates.begin() + sorted, candidates.end());
+    const double cutoff = sorted > k ? std::pow(1.0 / candidates[k].first, exponent) : 0.0;
     double sum = 0.0;
     for (size_t j = 0; j < k; ++j)
     {
-      const double w = std::pow(1.0 / std::max(candidates[j].first, 1e-12), exponent);
+      const double w = std::pow(1.0 / candidates[j].first, exponent) - cutoff;
+      if (w <= 0.0)
+      {
+        continue;
+      }
       out.bones.push_back(candidates[j].second);
       out.weights.push_back(w);
       sum += w;

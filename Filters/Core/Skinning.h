@@ -34,8 +34,11 @@ enum class SkinningMethod
 
 /**
  * Weights of every surface vertex: its `bonesPerVertex` nearest control points of its own
- * branch (the branch's end nodes included), weighted by (1/d)^exponent and normalised; a cap
- * vertex takes the single control point of the end its cap closes, so the cap moves rigidly.
+ * branch (the branch's end nodes included), weighted by (1/d)^exponent less the weight of the
+ * next-nearest bone (so weights vary continuously along the vessel) and normalised, with d
+ * the arc-length distance from the vertex's projection to the bone, floored smoothly at half
+ * the lumen radius (d = hypot(ds, r/2)); a cap vertex takes the single control point of the
+ * end its cap closes, so the cap moves rigidly.
  */
 std::vector<VertexWeights> skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
   const std::vector<Eigen::Vector3d>& points, int bonesPerVertex, double exponent);

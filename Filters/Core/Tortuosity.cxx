@@ -110,7 +110,8 @@ std::vector<BoneTransform> simulateDrag(const VesselTree& tree, const std::vecto
   {
     bones[i].rest = rest[i];
     bones[i].position = particles.positions()[i];
-    bones[i].rotation = particles.rotations()[i];
+    // A pinned junction holds the other branches still: its bone must not turn them.
+    bones[i].rotation = pinned[i] && controls[i].junction ? Eigen::Matrix3d::Identity() : particles.rotations()[i];
   }
   return bones;
 }

@@ -206,7 +206,48 @@ TEST(Skinning, WeightsArePartitionsOfUnityAndCapsUseOneBone)
       sum += w;
     }
     EXPECT_NEAR(sum, 1.0, 1e-12);
-    EXPECT_EQ(weights[i].bones.size(), t.binding.vertices()[i].cap >= 0 ? 1u : 4u);
+    if (t.binding.vertices()[i].cap >= 0)
+    {
+      EXPECT_EQ(weights[i].bones.size(), 1u);
+    }
+    else
+    {
+      EXPECT_GE(weights[i].bones.size(), 1u);
+      EXPECT_LE(weights[i].bones.size(), 4u);
+    }
+  }
+}
+
+TEST(Skinning, VerticesMoveContinuouslyAlongTheVessel)
+{
+  // A line of points on the wall, finely spaced: as each point's set of nearest bones changes, its
+  // skinned position must not jump.
+  const auto t = tube();
+  SurfaceMesh line;
+  const double ds = 0.002;
+  for (double z = 0.5; z < 11.5; z += ds)
+  {
+    line.points.emplace_back(1.0, 0.0, z);
+  }
+  const auto binding = SurfaceBinding::bind(t.tree, line);
+  const auto weights = skinningWeights(t.tree, binding, line.points, 4, 2.0);
+  std::vector<BoneTransform> bones;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-0.6, 0.6);
+  for (const auto& cp : t.tree.controlPoints())
+  {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()).toRotationMatrix();
+    bones.push_back({ cp.position, cp.position + Eigen::Vector3d(angle(rng), 0.0, 0.0), R });
+  }
+  for (auto method : { SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion })
+  {
+    const auto moved = skin(line.points, weights, bones, method);
+    double largest = 0.0;
+    for (size_t i = 1; i < moved.size(); ++i)
+    {
+      largest = std::max(largest, (moved[i] - moved[i - 1]).norm());
+    }
+    EXPECT_LT(largest, 20.0 * ds) << "a jump in the skinned surface";
   }
 }
 

@@ -7,7 +7,8 @@ set(python_tests
   TestRenderIdealizedVessel
   TestStenosis
   TestAneurysm
-  TestRenderMorphs)
+  TestRenderMorphs
+  TestTortuosity)
 
 foreach (test IN LISTS python_tests)
   add_test(NAME "Python.${test}"
