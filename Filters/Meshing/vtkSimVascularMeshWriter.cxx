@@ -26,6 +26,8 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
@@ -96,11 +98,25 @@ void collectFaces(vtkXMLDataElement* element, std::map<int, Face>& faces)
 
 std::map<int, Face> readModelFile(const std::string& path)
 {
+  // SimVascular's .mdl has two top-level elements (<format/> and <model>), which strict XML
+  // parsers refuse: parse the content under one synthetic root, without the declaration.
+  std::ifstream file(path);
+  if (!file)
+  {
+    throw WriteError("cannot open the model file " + path);
+  }
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (text.compare(0, 5, "<?xml") == 0)
+  {
+    const auto end = text.find("?>");
+    text.erase(0, end == std::string::npos ? text.size() : end + 2);
+  }
+  text = "<mdl>" + text + "</mdl>";
   vtkSmartPointer<vtkXMLDataElement> root;
-  root.TakeReference(vtkXMLUtilities::ReadElementFromFile(path.c_str()));
+  root.TakeReference(vtkXMLUtilities::ReadElementFromString(text.c_str()));
   if (!root)
   {
-    throw WriteError("cannot read the model file " + path);
+    throw WriteError("cannot parse the model file " + path);
   }
   std::map<int, Face> faces;
   collectFaces(root, faces);

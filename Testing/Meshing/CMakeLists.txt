@@ -4,7 +4,8 @@
 set(meshing_tests
   TestVesselQuality
   TestVolumeMesh
-  TestSimVascularExport)
+  TestSimVascularExport
+  TestSimVascularRealModel)
 
 foreach (test IN LISTS meshing_tests)
   add_test(NAME "Meshing.${test}"
