@@ -16,3 +16,8 @@ foreach (test IN LISTS meshing_tests)
     ENVIRONMENT
       "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:VesselMorph>;PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}:${CMAKE_SOURCE_DIR}/Testing/Python;VESSELMORPH_SHARED_DATA=${VESSELMORPH_SHARED_DATA};VESSELMORPH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary;VESSELMORPH_BASELINES=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
 endforeach ()
+
+# The meshing core alone (plain C++, no ParaView): GoogleTest.
+add_executable(TestMeshingCore TestMeshingCore.cxx)
+target_link_libraries(TestMeshingCore PRIVATE VesselMorphMeshingCore GTest::gtest_main)
+gtest_discover_tests(TestMeshingCore TEST_PREFIX "MeshingCore.")

@@ -6,7 +6,7 @@ import numpy as np
 
 import meshing_testing as mt
 import vesselmorph_testing as vt
-from paraview.simple import IdealizedVessel, OutputPort, VolumeMesh
+from paraview.simple import IdealizedVessel, OutputPort, VesselQuality, VolumeMesh
 
 vt.require_plugin()
 
@@ -97,6 +97,13 @@ folded = spoints.copy()
 push = np.intersect1d(np.flatnonzero((np.abs(spoints[:, 2] - 5) < 1) & (spoints[:, 0] > 0.5)), np.unique(stris[face_ids == 1]))
 folded[push, 0] -= 2.6
 fails(mt.source(mt.polydata(folded, stris)), "intersecting triangles", "folded tube")
+# Two tubes 1e-10 apart: no exact intersection (CGAL), but closer than TetGen's tolerance, which
+# merges the touching points. (TetGen's own errors crash TetGen 1.5.0; TestMeshingCore covers that.)
+gap = spoints[:, 0].max() - spoints[:, 0].min() + 1e-10
+twin = mt.polydata(np.vstack([spoints, spoints + [gap, 0, 0]]), np.vstack([stris, stris + len(spoints)]))
+twin_report = mt.fetch(VesselQuality(Input=mt.source(twin)))
+vt.check(mt.field(twin_report, "ReadyForVolumeMeshing") == 1, "touching twins: pass the exact checks")
+fails(mt.source(twin), "closer than its tolerance", "touching twins (TetGen's tolerance)")
 fails(OutputPort(vessel, 0), "RadiusEdgeRatio", "RadiusEdgeRatio 0.5", RadiusEdgeRatio=0.5)
 fails(OutputPort(vessel, 0), "MaximumEdgeSize", "MaximumEdgeSize -1", MaximumEdgeSize=-1.0)
 

@@ -5,8 +5,18 @@
 #define TETLIBRARY
 #include <tetgen.h>
 
+#if defined(__unix__) || defined(__APPLE__)
+#define VESSELMORPH_TETGEN_IN_CHILD 1
+#include <cerrno>
+#include <sys/wait.h>
+#include <unistd.h>
+#else
+#define VESSELMORPH_TETGEN_IN_CHILD 0
+#endif
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -54,6 +64,145 @@ std::array<std::int64_t, 3> sortedFace(std::int64_t a, std::int64_t b, std::int6
   std::sort(f.begin(), f.end());
   return f;
 }
+
+/** TetGen's output that the mesh is built from. */
+struct RawTetGenOutput
+{
+  std::vector<double> points;  // 3 per point
+  std::vector<int> tetrahedra; // 4 per tetrahedron
+};
+
+RawTetGenOutput runInProcess(char* switches, tetgenio& in)
+{
+  tetgenio out;
+  try
+  {
+    ::tetrahedralize(switches, &in, &out);
+  }
+  catch (int code)
+  {
+    throw MeshingError("TetGen failed: " + tetgenErrorText(code));
+  }
+  if (out.numberofcorners != 4)
+  {
+    throw MeshingError("TetGen returned non-linear tetrahedra");
+  }
+  RawTetGenOutput raw;
+  raw.points.assign(out.pointlist, out.pointlist + 3 * out.numberofpoints);
+  raw.tetrahedra.assign(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra);
+  return raw;
+}
+
+#if VESSELMORPH_TETGEN_IN_CHILD
+bool writeAll(int fd, const void* data, std::size_t size)
+{
+  const char* p = static_cast<const char*>(data);
+  while (size > 0)
+  {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      return false;
+    }
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+/**
+ * TetGen 1.5.0 frees its mesh twice when it stops on an error (terminatetetgen() frees it, then
+ * the tetgenmesh destructor runs again while the exception unwinds), which kills the process.
+ * Run it in a child process so that a failure is an error message, not a crashed ParaView.
+ */
+RawTetGenOutput runInChild(char* switches, tetgenio& in)
+{
+  int fds[2];
+  if (::pipe(fds) != 0)
+  {
+    return runInProcess(switches, in);
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0)
+  {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return runInProcess(switches, in);
+  }
+  if (pid == 0)
+  {
+    ::close(fds[0]);
+    std::int64_t header[3] = { 0, 0, 0 }; // error code, doubles, ints
+    RawTetGenOutput raw;
+    try
+    {
+      raw = runInProcess(switches, in);
+    }
+    catch (const MeshingError&)
+    {
+      header[0] = 1;
+    }
+    catch (...)
+    {
+      header[0] = 2;
+    }
+    header[1] = static_cast<std::int64_t>(raw.points.size());
+    header[2] = static_cast<std::int64_t>(raw.tetrahedra.size());
+    const bool ok = writeAll(fds[1], header, sizeof header) &&
+      writeAll(fds[1], raw.points.data(), raw.points.size() * sizeof(double)) &&
+      writeAll(fds[1], raw.tetrahedra.data(), raw.tetrahedra.size() * sizeof(int));
+    ::_exit(ok ? 0 : 3); // no destructors or atexit handlers of the parent's libraries
+  }
+  ::close(fds[1]);
+  std::vector<char> bytes;
+  char buffer[1 << 16];
+  for (;;)
+  {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      break;
+    }
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  std::int64_t header[3];
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.size() < sizeof header)
+  {
+    throw MeshingError("TetGen failed on this surface (intersecting or nearly touching facets, or points closer than "
+                       "its tolerance): check it with VesselQuality, or smooth/remesh it");
+  }
+  std::memcpy(header, bytes.data(), sizeof header);
+  if (header[0] != 0)
+  {
+    throw MeshingError("TetGen failed on this surface (it reported an error)");
+  }
+  const std::size_t expected = sizeof header + header[1] * sizeof(double) + header[2] * sizeof(int);
+  if (header[1] < 0 || header[2] < 0 || bytes.size() != expected)
+  {
+    throw MeshingError("TetGen's output was truncated");
+  }
+  RawTetGenOutput raw;
+  raw.points.resize(static_cast<std::size_t>(header[1]));
+  raw.tetrahedra.resize(static_cast<std::size_t>(header[2]));
+  std::memcpy(raw.points.data(), bytes.data() + sizeof header, raw.points.size() * sizeof(double));
+  std::memcpy(raw.tetrahedra.data(), bytes.data() + sizeof header + raw.points.size() * sizeof(double),
+    raw.tetrahedra.size() * sizeof(int));
+  return raw;
+}
+#endif
 }
 
 double regularTetrahedronVolume(double edge)
@@ -85,7 +234,7 @@ TetMesh tetrahedralize(const TriangleSoup& surface, const TetMeshOptions& option
     throw MeshingError("too many points for TetGen");
   }
 
-  tetgenio in, out;
+  tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(npts);
   in.pointlist = new REAL[3 * npts];
@@ -134,29 +283,27 @@ TetMesh tetrahedralize(const TriangleSoup& surface, const TetMeshOptions& option
   mesh.switches = sw.str();
   std::vector<char> switches(mesh.switches.begin(), mesh.switches.end());
   switches.push_back('\0');
-  try
-  {
-    ::tetrahedralize(switches.data(), &in, &out);
-  }
-  catch (int code)
-  {
-    throw MeshingError("TetGen failed: " + tetgenErrorText(code));
-  }
-
-  if (out.numberofpoints < npts || out.numberoftetrahedra <= 0 || out.numberofcorners != 4)
+#if VESSELMORPH_TETGEN_IN_CHILD
+  const RawTetGenOutput out = runInChild(switches.data(), in);
+#else
+  const RawTetGenOutput out = runInProcess(switches.data(), in);
+#endif
+  const auto outPoints = static_cast<std::int64_t>(out.points.size() / 3);
+  const auto outTets = static_cast<std::int64_t>(out.tetrahedra.size() / 4);
+  if (outPoints < npts || outTets <= 0)
   {
     throw MeshingError("TetGen returned no tetrahedra");
   }
-  mesh.points.resize(out.numberofpoints);
-  for (int i = 0; i < out.numberofpoints; ++i)
+  mesh.points.resize(outPoints);
+  for (std::int64_t i = 0; i < outPoints; ++i)
   {
-    mesh.points[i] = { out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2] };
+    mesh.points[i] = { out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] };
   }
   for (std::int64_t i = 0; i < npts; ++i)
   {
     if (mesh.points[i] != surface.points[i])
     {
-      throw MeshingError("TetGen moved or reordered the surface points (merged duplicate points?)");
+      throw MeshingError("TetGen merged surface points closer than its tolerance (1e-8 of the model size): the surface nearly touches itself");
     }
   }
   std::map<std::array<std::int64_t, 3>, std::int64_t> faceTet; // boundary face -> its tetrahedron
@@ -165,13 +312,13 @@ TetMesh tetrahedralize(const TriangleSoup& surface, const TetMeshOptions& option
     const auto& tri = surface.triangles[t];
     faceTet[sortedFace(tri[0], tri[1], tri[2])] = -1;
   }
-  mesh.tetrahedra.resize(out.numberoftetrahedra);
-  for (int e = 0; e < out.numberoftetrahedra; ++e)
+  mesh.tetrahedra.resize(outTets);
+  for (std::int64_t e = 0; e < outTets; ++e)
   {
     Tetrahedron tet;
     for (int k = 0; k < 4; ++k)
     {
-      tet[k] = out.tetrahedronlist[4 * e + k];
+      tet[k] = out.tetrahedra[4 * e + k];
     }
     if (orientation(mesh.points[tet[0]], mesh.points[tet[1]], mesh.points[tet[2]], mesh.points[tet[3]]) < 0.0)
     {

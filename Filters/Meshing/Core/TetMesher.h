@@ -44,7 +44,13 @@ double regularTetrahedronVolume(double edge);
  * Meshes the inside of a closed, manifold, non-self-intersecting triangle surface with
  * TetGen: switches `pzQY` (PLC input, zero-based, quiet, boundary preserved: no Steiner
  * points on the surface, so the boundary faces are the input triangles), `q` and `a` from
- * the options. Throws MeshingError when TetGen fails (its error code explained).
+ * the options. Throws MeshingError when TetGen fails. On POSIX systems TetGen runs in a forked
+ * child process: TetGen 1.5.0 frees its mesh twice when it stops on an error, which would
+ * otherwise kill the calling process (ParaView).
+ *
+ * No Steiner points on the surface also means that TetGen cannot split a tetrahedron whose
+ * circumcentre encroaches on a boundary face: a coarse surface keeps large tetrahedra next to it
+ * whatever the volume bound; refine the surface first.
  */
 TetMesh tetrahedralize(const TriangleSoup& surface, const TetMeshOptions& options);
 }

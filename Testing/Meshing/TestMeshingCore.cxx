@@ -1,0 +1,247 @@
+// Unit tests of the meshing core (plain C++): surface figures, CGAL self-intersections, TetGen.
+#include "SelfIntersections.h"
+#include "SurfaceQuality.h"
+#include "TetMesher.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+using namespace vesselmorph::meshing;
+
+namespace
+{
+// Unit cube [0,1]^3 shifted by `offset`, 12 outward triangles; point ids start at `first`.
+void addCube(TriangleSoup& soup, const Point& offset, double size = 1.0)
+{
+  const auto first = static_cast<std::int64_t>(soup.points.size());
+  for (int i = 0; i < 8; ++i)
+  {
+    soup.points.push_back({ offset[0] + size * (i & 1), offset[1] + size * ((i >> 1) & 1),
+      offset[2] + size * ((i >> 2) & 1) });
+  }
+  // Quads (outward, counter-clockwise seen from outside), split into two triangles each.
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 },
+    { 1, 3, 7, 5 } };
+  int face = 1;
+  for (const auto& q : quads)
+  {
+    soup.triangles.push_back({ first + q[0], first + q[1], first + q[2] });
+    soup.triangles.push_back({ first + q[0], first + q[2], first + q[3] });
+    soup.faceIds.push_back(face);
+    soup.faceIds.push_back(face);
+    ++face;
+  }
+}
+
+// Unit cube with each face split into n x n squares (two triangles each), outward.
+TriangleSoup gridCube(int n)
+{
+  TriangleSoup soup;
+  std::map<std::array<int, 3>, std::int64_t> ids;
+  auto id = [&](std::array<int, 3> ijk) {
+    auto it = ids.find(ijk);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    soup.points.push_back({ double(ijk[0]) / n, double(ijk[1]) / n, double(ijk[2]) / n });
+    return ids[ijk] = static_cast<std::int64_t>(soup.points.size() - 1);
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int a = 0; a < n; ++a)
+      {
+        for (int b = 0; b < n; ++b)
+        {
+          std::array<std::array<int, 3>, 4> q;
+          const int corners[4][2] = { { a, b }, { a + 1, b }, { a + 1, b + 1 }, { a, b + 1 } };
+          for (int k = 0; k < 4; ++k)
+          {
+            q[k][axis] = side * n;
+            q[k][u] = corners[k][0];
+            q[k][v] = corners[k][1];
+          }
+          // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
+          if (side == 0)
+          {
+            std::swap(q[1], q[3]);
+          }
+          soup.triangles.push_back({ id(q[0]), id(q[1]), id(q[2]) });
+          soup.triangles.push_back({ id(q[0]), id(q[2]), id(q[3]) });
+        }
+      }
+    }
+  }
+  return soup;
+}
+
+TriangleSoup cube()
+{
+  TriangleSoup soup;
+  addCube(soup, { 0, 0, 0 });
+  return soup;
+}
+
+double tetVolume(const TetMesh& mesh, const Tetrahedron& t)
+{
+  const auto& a = mesh.points[t[0]];
+  const auto& b = mesh.points[t[1]];
+  const auto& c = mesh.points[t[2]];
+  const auto& d = mesh.points[t[3]];
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  return ((u[1] * v[2] - u[2] * v[1]) * w[0] + (u[2] * v[0] - u[0] * v[2]) * w[1] + (u[0] * v[1] - u[1] * v[0]) * w[2]) / 6.0;
+}
+}
+
+TEST(SurfaceQuality, UnitCubeFigures)
+{
+  const auto soup = cube();
+  const auto q = measureSurface(soup.points, soup.triangles);
+  EXPECT_EQ(q.boundaryEdges, 0);
+  EXPECT_EQ(q.nonManifoldEdges, 0);
+  EXPECT_EQ(q.inconsistentEdges, 0);
+  EXPECT_EQ(q.selfIntersections, 0);
+  EXPECT_TRUE(q.consistentlyOriented);
+  EXPECT_TRUE(q.readyForVolumeMeshing());
+  EXPECT_NEAR(q.volume, 1.0, 1e-15);
+  EXPECT_NEAR(q.minimumAngle, 45.0, 1e-12);
+  // Right isosceles triangle: sqrt(2) (2 + sqrt(2)) / (4 sqrt(3) / 2) = (1 + sqrt(2)) / sqrt(3).
+  EXPECT_NEAR(q.maximumAspectRatio, (1.0 + std::sqrt(2.0)) / std::sqrt(3.0), 1e-12);
+}
+
+TEST(SurfaceQuality, OpenAndDegenerate)
+{
+  auto soup = cube();
+  soup.triangles.pop_back(); // a hole of three edges
+  auto q = measureSurface(soup.points, soup.triangles);
+  EXPECT_EQ(q.boundaryEdges, 3);
+  EXPECT_FALSE(q.readyForVolumeMeshing());
+  EXPECT_NE(describeProblems(q).find("3 boundary edges"), std::string::npos);
+
+  soup = cube();
+  soup.triangles.push_back({ 0, 0, 1 });
+  q = measureSurface(soup.points, soup.triangles);
+  EXPECT_EQ(q.degenerateTriangles, 1);
+  EXPECT_NEAR(q.minimumAngle, 45.0, 1e-12) << "degenerate triangles stay out of the angle figure";
+  EXPECT_THROW(measureSurface(soup.points, { { 0, 1, 8 } }), MeshingError);
+}
+
+TEST(SelfIntersections, OverlappingCubesFoundDisjointCubesNot)
+{
+  TriangleSoup apart;
+  addCube(apart, { 0, 0, 0 });
+  addCube(apart, { 3, 0, 0 });
+  EXPECT_EQ(findSelfIntersections(apart.points, apart.triangles).intersectingPairs, 0);
+
+  TriangleSoup overlapping;
+  addCube(overlapping, { 0, 0, 0 });
+  addCube(overlapping, { 0.5, 0.5, 0.5 });
+  const auto report = findSelfIntersections(overlapping.points, overlapping.triangles);
+  EXPECT_GT(report.intersectingPairs, 0);
+  // Only the three faces of each cube that reach into the other can cut: x, y, z = 1 of the first,
+  // x, y, z = 0.5 of the second (6 triangles each).
+  int first = 0, second = 0;
+  for (std::size_t t = 0; t < report.intersecting.size(); ++t)
+  {
+    (t < 12 ? first : second) += report.intersecting[t];
+  }
+  EXPECT_EQ(first, 6);
+  EXPECT_EQ(second, 6);
+}
+
+TEST(SelfIntersections, VertexPushedThroughTheOppositeFace)
+{
+  auto soup = cube();
+  soup.points[7] = { 0.5, 0.5, -0.5 }; // corner (1,1,1) pushed through the bottom face z = 0
+  const auto report = findSelfIntersections(soup.points, soup.triangles);
+  EXPECT_GT(report.intersectingPairs, 0);
+  EXPECT_TRUE(report.intersecting[0] || report.intersecting[1]) << "the bottom face is cut";
+}
+
+TEST(TetMesher, CubeBoundaryKeptVolumeExact)
+{
+  const auto soup = cube();
+  const auto mesh = tetrahedralize(soup, TetMeshOptions{});
+  ASSERT_GE(mesh.tetrahedra.size(), 5u);
+  double total = 0.0;
+  for (const auto& t : mesh.tetrahedra)
+  {
+    const double v = tetVolume(mesh, t);
+    EXPECT_GT(v, 0.0);
+    total += v;
+  }
+  EXPECT_NEAR(total, 1.0, 1e-14);
+  for (std::size_t i = 0; i < soup.points.size(); ++i)
+  {
+    EXPECT_EQ(mesh.points[i], soup.points[i]);
+  }
+  ASSERT_EQ(mesh.boundaryFaces.size(), 12u);
+  for (std::size_t f = 0; f < 12; ++f)
+  {
+    EXPECT_EQ(mesh.boundaryFaceIds[f], soup.faceIds[f]);
+    const auto& tet = mesh.tetrahedra[mesh.boundaryTetrahedron[f]];
+    for (const auto id : mesh.boundaryFaces[f])
+    {
+      EXPECT_NE(std::find(tet.begin(), tet.end(), id), tet.end()) << "face " << f << " belongs to its tetrahedron";
+    }
+  }
+}
+
+TEST(TetMesher, VolumeBoundRefines)
+{
+  EXPECT_NEAR(regularTetrahedronVolume(1.0), 1.0 / (6.0 * std::sqrt(2.0)), 1e-15);
+  const auto soup = gridCube(8);
+  const auto quality = measureSurface(soup.points, soup.triangles);
+  ASSERT_TRUE(quality.readyForVolumeMeshing() && quality.consistentlyOriented) << describeProblems(quality);
+  ASSERT_NEAR(quality.volume, 1.0, 1e-14);
+
+  TetMeshOptions options;
+  options.maximumVolume = regularTetrahedronVolume(0.25);
+  const auto mesh = tetrahedralize(soup, options);
+  const auto unbounded = tetrahedralize(soup, TetMeshOptions{});
+  double total = 0.0;
+  std::size_t above = 0;
+  for (const auto& t : mesh.tetrahedra)
+  {
+    total += tetVolume(mesh, t);
+    above += tetVolume(mesh, t) > options.maximumVolume;
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_GT(mesh.tetrahedra.size(), unbounded.tetrahedra.size());
+  EXPECT_GE(mesh.tetrahedra.size(), static_cast<std::size_t>(1.0 / options.maximumVolume));
+  EXPECT_LT(above, mesh.tetrahedra.size() / 100 + 1) << "a few may stay above after TetGen's final flips";
+  EXPECT_EQ(mesh.boundaryFaces.size(), soup.triangles.size());
+  EXPECT_NE(mesh.switches.find("pzQY"), std::string::npos);
+}
+
+TEST(TetMesher, RefusesBadInput)
+{
+  TetMeshOptions bad;
+  bad.radiusEdgeRatio = 0.5;
+  EXPECT_THROW(tetrahedralize(cube(), bad), MeshingError);
+  bad = TetMeshOptions{};
+  bad.maximumVolume = -1.0;
+  EXPECT_THROW(tetrahedralize(cube(), bad), MeshingError);
+  EXPECT_THROW(tetrahedralize(TriangleSoup{}, TetMeshOptions{}), MeshingError);
+
+  TriangleSoup overlapping;
+  addCube(overlapping, { 0, 0, 0 });
+  addCube(overlapping, { 0.5, 0.5, 0.5 });
+  try
+  {
+    tetrahedralize(overlapping, TetMeshOptions{});
+    ADD_FAILURE() << "TetGen meshed intersecting cubes";
+  }
+  catch (const MeshingError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("TetGen failed"), std::string::npos) << e.what();
+  }
+}
