@@ -16,7 +16,7 @@
         ReadyForVolumeMeshing (0/1: closed, manifold, no degenerate or intersecting triangles, as
         Volume Mesh requires). The cell array SelfIntersecting is 1 on every polygon that cuts
         another: threshold it at 1 to see where the surface folds. In pvpython:
-        FetchData or servermanager.Fetch(VesselQuality(Input=s)).GetFieldData().GetArray("SelfIntersections").GetValue(0).
+        servermanager.Fetch(VesselQuality(Input=s)).GetFieldData().GetArray("SelfIntersections").GetValue(0).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

@@ -24,7 +24,7 @@ struct SurfaceQuality
   double minimumAngle = 0.0;      // degrees, over non-degenerate triangles
   double maximumAspectRatio = 0.0; // Verdict's triangle aspect ratio, 1 for equilateral
   double volume = 0.0;            // signed (divergence theorem), positive for outward normals
-  bool consistentlyOriented = false; // every edge shared by two triangles traversed both ways
+  bool consistentlyOriented = false; // manifold, and every edge of two triangles traversed both ways
 
   /**
    * Closed, manifold, no degenerate or self-intersecting triangles: a valid boundary for a
