@@ -41,6 +41,7 @@ void addCount(vtkPolyData* data, const char* name, int value)
 
 vtkVesselModelFilter::vtkVesselModelFilter()
 {
+  vesselmorph::useVtkSMPTools();
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
   this->SetInputArrayToProcess(

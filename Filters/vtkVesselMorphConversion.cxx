@@ -8,11 +8,29 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include "Parallel.h"
 
 #include <cmath>
 
 namespace vesselmorph
 {
+namespace
+{
+void smpFor(std::size_t n, const RangeBody& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
+    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+  });
+}
+}
+
+void useVtkSMPTools()
+{
+  setParallelFor(&smpFor);
+}
+
 vtkDataArray* findRadiusArray(vtkDataSet* centerlines, const char* preferred)
 {
   vtkPointData* pd = centerlines->GetPointData();

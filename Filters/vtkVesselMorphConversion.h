@@ -16,6 +16,9 @@ class vtkPolyData;
 
 namespace vesselmorph
 {
+/** Makes the core's loops over points run through vtkSMPTools (its backend and thread count). */
+void useVtkSMPTools();
+
 /**
  * The radius array of a centerline: `preferred` when given and present, else the first of
  * MaximumInscribedSphereRadius (SimVascular, VMTK), Radius (3D Slicer), or nullptr.

@@ -4,6 +4,7 @@
 #include "vtkVesselMorphConversion.h"
 #include "vtkVesselMorphModel.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -18,6 +19,9 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -88,6 +92,37 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   }
 }
 
+/**
+ * When the content of a point set last changed: its points, cells and arrays. (The data object's
+ * own MTime also moves when the pipeline merely hands it on, which would defeat the cache.)
+ */
+vtkMTimeType contentTime(vtkPointSet* data)
+{
+  vtkMTimeType time = data->GetPoints() ? data->GetPoints()->GetMTime() : 0;
+  if (auto* poly = vtkPolyData::SafeDownCast(data))
+  {
+    for (vtkCellArray* cells : { poly->GetVerts(), poly->GetLines(), poly->GetPolys(), poly->GetStrips() })
+    {
+      time = std::max(time, cells ? cells->GetMTime() : 0);
+    }
+  }
+  else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    time = std::max(time, grid->GetCells() ? grid->GetCells()->GetMTime() : 0);
+  }
+  for (vtkFieldData* fields : std::initializer_list<vtkFieldData*>{ data->GetPointData(), data->GetCellData() })
+  {
+    for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+    {
+      if (vtkAbstractArray* array = fields->GetAbstractArray(a))
+      {
+        time = std::max(time, array->GetMTime());
+      }
+    }
+  }
+  return time;
+}
+
 /** Turns every 3-component point array named like a direction (normals, tangents, binormals). */
 void rotateDirectionArrays(vtkPointData* pd, const std::vector<Eigen::Matrix3d>& rotations)
 {
@@ -137,6 +172,7 @@ vtkSmartPointer<vtkDataArray> scalarArray(vtkDataArray* like, const char* name, 
 
 vtkVesselMorphFilter::vtkVesselMorphFilter()
 {
+  vesselmorph::useVtkSMPTools();
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(
@@ -214,8 +250,8 @@ int vtkVesselMorphFilter::RequestData(
     vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
     vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
     const std::string radiusName = radius && radius->GetName() ? radius->GetName() : "";
-    if (!this->Model || this->Model->SurfaceTime != surface->GetMTime() ||
-      this->Model->CenterlinesTime != centerlines->GetMTime() || this->Model->RadiusArray != radiusName ||
+    if (!this->Model || this->Model->SurfaceTime != contentTime(surface) ||
+      this->Model->CenterlinesTime != contentTime(centerlines) || this->Model->RadiusArray != radiusName ||
       this->Model->ControlPointSpacing != this->ControlPointSpacing)
     {
       this->Model.reset();
@@ -230,8 +266,8 @@ int vtkVesselMorphFilter::RequestData(
       {
         centerlines->GetPoint(i, model->CenterlinePoints[i].data());
       }
-      model->SurfaceTime = surface->GetMTime();
-      model->CenterlinesTime = centerlines->GetMTime();
+      model->SurfaceTime = contentTime(surface);
+      model->CenterlinesTime = contentTime(centerlines);
       model->RadiusArray = radiusName;
       model->ControlPointSpacing = this->ControlPointSpacing;
       static unsigned long generation = 0;

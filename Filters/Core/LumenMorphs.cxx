@@ -1,5 +1,7 @@
 #include "LumenMorphs.h"
 
+#include "Parallel.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -114,19 +116,21 @@ std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& bi
   const TreeDistance along(tree, p.center);
   std::vector<Vec3> points = mesh.points;
   const auto& vertices = binding.vertices();
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    const auto& v = vertices[i];
-    if (v.cap >= 0 || v.branch < 0)
+  parallelFor(points.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
     {
-      continue;
+      const auto& v = vertices[i];
+      if (v.cap >= 0 || v.branch < 0)
+      {
+        continue;
+      }
+      const double f = stenosisScale(along({ v.branch, v.s }), p);
+      if (f != 1.0)
+      {
+        points[i] = v.projection + f * (mesh.points[i] - v.projection);
+      }
     }
-    const double f = stenosisScale(along({ v.branch, v.s }), p);
-    if (f != 1.0)
-    {
-      points[i] = v.projection + f * (mesh.points[i] - v.projection);
-    }
-  }
+  });
   return points;
 }
 
@@ -209,16 +213,18 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
   const auto normals = vertexNormals(mesh, 2);
   std::vector<Vec3> points = mesh.points;
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    const double d = (mesh.points[i] - p.center).norm();
-    if (vertices[i].cap >= 0 || d >= p.radius)
+  parallelFor(points.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
     {
-      continue;
+      const double d = (mesh.points[i] - p.center).norm();
+      if (vertices[i].cap >= 0 || d >= p.radius)
+      {
+        continue;
+      }
+      const double w = std::pow(1.0 - d / p.radius, p.exponent);
+      points[i] += (p.height * w / wMax) * normals[i];
     }
-    const double w = std::pow(1.0 - d / p.radius, p.exponent);
-    points[i] += (p.height * w / wMax) * normals[i];
-  }
+  });
   return points;
 }
 
@@ -289,64 +295,94 @@ Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle
 std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
   const std::vector<TreeLocation>& where, const SurfaceMesh& mesh, const std::vector<Vec3>& after)
 {
-  // Wall vertices of each branch sorted by arc length, and the triangles around each vertex.
-  const auto& vertices = binding.vertices();
-  std::vector<std::vector<std::pair<double, int>>> byBranch(tree.branches().size());
-  for (size_t i = 0; i < vertices.size(); ++i)
+  // Each wall triangle's arc-length span on each branch it touches, sorted by where it starts:
+  // the triangles a section plane can cut are those whose span contains the section's place.
+  struct Span
   {
-    if (vertices[i].cap < 0 && vertices[i].branch >= 0)
+    double begin, end;
+    int triangle;
+    bool operator<(const Span& other) const { return begin < other.begin; }
+  };
+  const auto& vertices = binding.vertices();
+  const size_t branches = tree.branches().size();
+  std::vector<std::vector<Span>> spans(branches);
+  std::vector<double> widest(branches, 0.0);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
     {
-      byBranch[vertices[i].branch].push_back({ vertices[i].s, static_cast<int>(i) });
+      const auto& v = vertices[tri[k]];
+      if (v.cap >= 0 || v.branch < 0 || (k > 0 && vertices[tri[0]].branch == v.branch) ||
+        (k > 1 && vertices[tri[1]].branch == v.branch))
+      {
+        continue; // caps are not sections; each branch once per triangle
+      }
+      Span span{ v.s, v.s, static_cast<int>(t) };
+      for (auto id : tri)
+      {
+        if (vertices[id].branch == v.branch)
+        {
+          span.begin = std::min(span.begin, vertices[id].s);
+          span.end = std::max(span.end, vertices[id].s);
+        }
+      }
+      widest[v.branch] = std::max(widest[v.branch], span.end - span.begin);
+      spans[v.branch].push_back(span);
     }
   }
-  for (auto& list : byBranch)
+  for (auto& list : spans)
   {
     std::sort(list.begin(), list.end());
   }
-  std::vector<std::vector<int>> around(mesh.points.size());
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
+  std::vector<std::pair<double, double>> movedRange(branches, { Infinity, -Infinity });
+  for (size_t i = 0; i < vertices.size(); ++i)
   {
-    for (auto id : mesh.triangles[t])
+    if (vertices[i].branch >= 0 && after[i] != mesh.points[i])
     {
-      around[id].push_back(static_cast<int>(t));
+      auto& range = movedRange[vertices[i].branch];
+      range = { std::min(range.first, vertices[i].s), std::max(range.second, vertices[i].s) };
     }
   }
-  std::vector<int> stamp(mesh.triangles.size(), -1);
   std::vector<SectionChange> changes(where.size());
-  for (size_t k = 0; k < where.size(); ++k)
-  {
-    const auto& loc = where[k];
-    if (loc.branch < 0)
-    {
-      continue;
-    }
-    // The section is cut from the triangles near this place of this branch only, so that other
-    // vessels crossing the plane do not count.
-    const double window = 2.0 * tree.radius(loc.branch, loc.s);
-    const auto& list = byBranch[loc.branch];
-    const auto lo = std::lower_bound(list.begin(), list.end(), std::make_pair(loc.s - window, -1));
-    const auto hi = std::upper_bound(list.begin(), list.end(), std::make_pair(loc.s + window, INT32_MAX));
+  parallelFor(where.size(), [&](size_t first, size_t last) {
     std::vector<int> selected;
-    for (auto it = lo; it != hi; ++it)
+    for (size_t k = first; k < last; ++k)
     {
-      for (int t : around[it->second])
+      const auto& loc = where[k];
+      if (loc.branch < 0)
       {
-        if (stamp[t] != static_cast<int>(k))
+        continue;
+      }
+      const double r = tree.radius(loc.branch, loc.s);
+      const auto& range = movedRange[loc.branch];
+      if (loc.s + 2.0 * r < range.first || loc.s - 2.0 * r > range.second)
+      {
+        continue;
+      }
+      // Projections onto a curved centerline shift a little along it: a margin of a quarter radius.
+      const double margin = 0.25 * r;
+      const auto& list = spans[loc.branch];
+      selected.clear();
+      auto it = std::lower_bound(list.begin(), list.end(), Span{ loc.s - widest[loc.branch] - margin, 0.0, 0 });
+      for (; it != list.end() && it->begin <= loc.s + margin; ++it)
+      {
+        if (it->end >= loc.s - margin)
         {
-          stamp[t] = static_cast<int>(k);
-          selected.push_back(t);
+          selected.push_back(it->triangle);
         }
       }
+      const Vec3 c = tree.position(loc.branch, loc.s);
+      const Vec3 n = tree.tangent(loc.branch, loc.s);
+      const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);
+      const Section now = planeSection(after, mesh.triangles, selected, c, n);
+      if (old.area > 0.0 && now.area > 0.0 && std::isfinite(old.nearest) && old.nearest > 0.0)
+      {
+        changes[k] = { now.nearest / old.nearest, now.area / old.area };
+      }
     }
-    const Vec3 c = tree.position(loc.branch, loc.s);
-    const Vec3 n = tree.tangent(loc.branch, loc.s);
-    const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);
-    const Section now = planeSection(after, mesh.triangles, selected, c, n);
-    if (old.area > 0.0 && now.area > 0.0 && std::isfinite(old.nearest) && old.nearest > 0.0)
-    {
-      changes[k] = { now.nearest / old.nearest, now.area / old.area };
-    }
-  }
+  });
   return changes;
 }
 }

@@ -88,7 +88,8 @@ int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after);
 
 /**
  * @brief How the lumen changed at each centerline point: the ratios of the plane section normal
- * to the centerline (cut from the triangles of the same branch within two radii) after and before.
+ * to the centerline (cut from the wall triangles of the same branch that span that place)
+ * after and before.
  */
 struct SectionChange
 {

@@ -1,66 +1,75 @@
 #include "Skinning.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 namespace vesselmorph
 {
-std::vector<VertexWeights> skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
-  const std::vector<Eigen::Vector3d>& points, int bonesPerVertex, double exponent)
+std::vector<VertexWeights> skinningWeights(const VesselTree& tree,
+  const SurfaceBinding& binding,
+  const std::vector<Eigen::Vector3d>& points,
+  int bonesPerVertex,
+  double exponent)
 {
   const auto& controls = tree.controlPoints();
   const auto& vertices = binding.vertices();
   std::vector<VertexWeights> result(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    const auto& v = vertices[i];
-    auto& out = result[i];
-    if (v.cap >= 0)
+  parallelFor(points.size(),
+    [&](size_t begin, size_t end)
     {
-      const int node = binding.caps()[v.cap].node;
-      const auto& ids = tree.branchControlPoints(v.branch);
-      out.bones = { controls[ids.front()].node == node ? ids.front() : ids.back() };
-      out.weights = { 1.0 };
-      continue;
-    }
-    // The nearest bones of the vertex's own branch (never those of a vessel that is near in
-    // space), by arc length from the vertex's projection, as if the vertex sat half a radius from
-    // the centerline: at a junction the vertices of every branch then follow the junction's bone,
-    // and the seams between branches stay together.
-    const auto& ids = tree.branchControlPoints(v.branch);
-    const double L = tree.branches()[v.branch].length();
-    const double offset = 0.5 * tree.radius(v.branch, v.s);
-    std::vector<std::pair<double, int>> candidates;
-    candidates.reserve(ids.size());
-    for (size_t k = 0; k < ids.size(); ++k)
-    {
-      const double s = k == 0 ? 0.0 : k + 1 == ids.size() ? L : controls[ids[k]].s;
-      candidates.push_back({ std::hypot(v.s - s, offset), ids[k] });
-    }
-    // Inverse-distance weights minus that of the next-nearest bone: a weight reaches zero just
-    // where its bone leaves the nearest set, so vertices move continuously along the vessel.
-    const size_t k = std::min<size_t>(static_cast<size_t>(std::max(1, bonesPerVertex)), candidates.size());
-    const size_t sorted = std::min(k + 1, candidates.size());
-    std::partial_sort(candidates.begin(), candidates.begin() + sorted, candidates.end());
-    const double cutoff = sorted > k ? std::pow(1.0 / candidates[k].first, exponent) : 0.0;
-    double sum = 0.0;
-    for (size_t j = 0; j < k; ++j)
-    {
-      const double w = std::pow(1.0 / candidates[j].first, exponent) - cutoff;
-      if (w <= 0.0)
+      for (size_t i = begin; i < end; ++i)
       {
-        continue;
+        const auto& v = vertices[i];
+        auto& out = result[i];
+        if (v.cap >= 0)
+        {
+          const int node = binding.caps()[v.cap].node;
+          const auto& ids = tree.branchControlPoints(v.branch);
+          out.bones = { controls[ids.front()].node == node ? ids.front() : ids.back() };
+          out.weights = { 1.0 };
+          continue;
+        }
+        // The nearest bones of the vertex's own branch (never those of a vessel that is near in
+        // space), by arc length from the vertex's projection, as if the vertex sat half a radius from
+        // the centerline: at a junction the vertices of every branch then follow the junction's bone,
+        // and the seams between branches stay together.
+        const auto& ids = tree.branchControlPoints(v.branch);
+        const double L = tree.branches()[v.branch].length();
+        const double offset = 0.5 * tree.radius(v.branch, v.s);
+        std::vector<std::pair<double, int>> candidates;
+        candidates.reserve(ids.size());
+        for (size_t k = 0; k < ids.size(); ++k)
+        {
+          const double s = k == 0 ? 0.0 : k + 1 == ids.size() ? L : controls[ids[k]].s;
+          candidates.push_back({ std::hypot(v.s - s, offset), ids[k] });
+        }
+        // Inverse-distance weights minus that of the next-nearest bone: a weight reaches zero just
+        // where its bone leaves the nearest set, so vertices move continuously along the vessel.
+        const size_t k = std::min<size_t>(static_cast<size_t>(std::max(1, bonesPerVertex)), candidates.size());
+        const size_t sorted = std::min(k + 1, candidates.size());
+        std::partial_sort(candidates.begin(), candidates.begin() + sorted, candidates.end());
+        const double cutoff = sorted > k ? std::pow(1.0 / candidates[k].first, exponent) : 0.0;
+        double sum = 0.0;
+        for (size_t j = 0; j < k; ++j)
+        {
+          const double w = std::pow(1.0 / candidates[j].first, exponent) - cutoff;
+          if (w <= 0.0)
+          {
+            continue;
+          }
+          out.bones.push_back(candidates[j].second);
+          out.weights.push_back(w);
+          sum += w;
+        }
+        for (double& w : out.weights)
+        {
+          w /= sum;
+        }
       }
-      out.bones.push_back(candidates[j].second);
-      out.weights.push_back(w);
-      sum += w;
-    }
-    for (double& w : out.weights)
-    {
-      w /= sum;
-    }
-  }
+    });
   return result;
 }
 
@@ -86,43 +95,53 @@ DualQuaternion toDualQuaternion(const BoneTransform& bone)
 }
 
 std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
-  const std::vector<VertexWeights>& weights, const std::vector<BoneTransform>& bones, SkinningMethod method)
+  const std::vector<VertexWeights>& weights,
+  const std::vector<BoneTransform>& bones,
+  SkinningMethod method)
 {
   std::vector<Eigen::Vector3d> result(points.size());
   if (method == SkinningMethod::LinearBlend)
   {
-    for (size_t i = 0; i < points.size(); ++i)
-    {
-      Eigen::Vector3d x = Eigen::Vector3d::Zero();
-      for (size_t j = 0; j < weights[i].bones.size(); ++j)
+    parallelFor(points.size(),
+      [&](size_t begin, size_t end)
       {
-        x += weights[i].weights[j] * bones[weights[i].bones[j]].apply(points[i]);
-      }
-      result[i] = x;
-    }
+        for (size_t i = begin; i < end; ++i)
+        {
+          Eigen::Vector3d x = Eigen::Vector3d::Zero();
+          for (size_t j = 0; j < weights[i].bones.size(); ++j)
+          {
+            x += weights[i].weights[j] * bones[weights[i].bones[j]].apply(points[i]);
+          }
+          result[i] = x;
+        }
+      });
     return result;
   }
   std::vector<DualQuaternion> dq(bones.size());
   std::transform(bones.begin(), bones.end(), dq.begin(), toDualQuaternion);
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
-    const auto& first = dq[weights[i].bones.front()].real;
-    for (size_t j = 0; j < weights[i].bones.size(); ++j)
+  parallelFor(points.size(),
+    [&](size_t begin, size_t end)
     {
-      const auto& q = dq[weights[i].bones[j]];
-      // Blend in the hemisphere of the first bone: q and -q are the same rotation.
-      const double sign = q.real.coeffs().dot(first.coeffs()) < 0.0 ? -1.0 : 1.0;
-      real += sign * weights[i].weights[j] * q.real.coeffs();
-      dual += sign * weights[i].weights[j] * q.dual.coeffs();
-    }
-    const double norm = real.norm();
-    Eigen::Quaterniond r(real / norm), d(dual / norm);
-    // Translation t = 2 d r*, rotation r.
-    const Eigen::Quaterniond tq = d * r.conjugate();
-    const Eigen::Vector3d t = 2.0 * tq.vec();
-    result[i] = r * points[i] + t;
-  }
+      for (size_t i = begin; i < end; ++i)
+      {
+        Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
+        const auto& first = dq[weights[i].bones.front()].real;
+        for (size_t j = 0; j < weights[i].bones.size(); ++j)
+        {
+          const auto& q = dq[weights[i].bones[j]];
+          // Blend in the hemisphere of the first bone: q and -q are the same rotation.
+          const double sign = q.real.coeffs().dot(first.coeffs()) < 0.0 ? -1.0 : 1.0;
+          real += sign * weights[i].weights[j] * q.real.coeffs();
+          dual += sign * weights[i].weights[j] * q.dual.coeffs();
+        }
+        const double norm = real.norm();
+        Eigen::Quaterniond r(real / norm), d(dual / norm);
+        // Translation t = 2 d r*, rotation r.
+        const Eigen::Quaterniond tq = d * r.conjugate();
+        const Eigen::Vector3d t = 2.0 * tq.vec();
+        result[i] = r * points[i] + t;
+      }
+    });
   return result;
 }
 }

@@ -1,5 +1,7 @@
 #include "SurfaceBinding.h"
 
+#include "Parallel.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -212,11 +214,13 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
   SurfaceBinding binding;
   binding.Caps = detectCaps(tree, mesh);
   binding.Vertices.resize(mesh.points.size());
-  for (size_t i = 0; i < mesh.points.size(); ++i)
-  {
-    const TreeLocation loc = tree.closestPoint(mesh.points[i]);
-    binding.Vertices[i] = { loc.branch, loc.s, loc.point, loc.distance, -1 };
-  }
+  parallelFor(mesh.points.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+    {
+      const TreeLocation loc = tree.closestPoint(mesh.points[i]);
+      binding.Vertices[i] = { loc.branch, loc.s, loc.point, loc.distance, -1 };
+    }
+  });
   for (size_t c = 0; c < binding.Caps.size(); ++c)
   {
     const Cap& cap = binding.Caps[c];

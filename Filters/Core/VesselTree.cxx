@@ -763,18 +763,21 @@ TreeLocation VesselTree::closestPoint(const Vec3& p) const
 {
   TreeLocation best;
   double bestScore = std::numeric_limits<double>::infinity();
-  std::set<std::pair<int, int>> tried;
-  for (int sample : Samples.nearest(p, 16))
+  // Samples lie a quarter radius apart: the nearest few reach every branch whose wall is near.
+  std::vector<std::pair<int, int>> tried;
+  tried.reserve(40);
+  for (int sample : Samples.nearest(p, 8))
   {
     const auto [b, center] = SampleSegment[sample];
     const auto& branch = Branches[b];
     const int last = static_cast<int>(branch.points.size()) - 2;
     for (int i = std::max(0, center - 2); i <= std::min(last, center + 2); ++i)
     {
-      if (!tried.insert({ b, i }).second)
+      if (std::find(tried.begin(), tried.end(), std::make_pair(b, i)) != tried.end())
       {
         continue;
       }
+      tried.push_back({ b, i });
       double t;
       const double d = std::sqrt(segmentDistance2(branch.points[i], branch.points[i + 1], p, t));
       const double r = (1 - t) * branch.radius[i] + t * branch.radius[i + 1];
