@@ -385,6 +385,8 @@ void vtkSimVascularMeshWriter::WriteData()
     auto faceElements = intArray("GlobalElementID", nfaces);
     auto faceIds = intArray("ModelFaceID", nfaces);
     std::map<int, std::vector<vtkIdType>> cellsOfFace;
+    vtkNew<vtkIdList> tetIds;
+    vtkIdType flipped = 0;
     for (vtkIdType c = 0; c < nfaces; ++c)
     {
       surfaceIn->GetCellPoints(c, ids);
@@ -398,12 +400,42 @@ void vtkSimVascularMeshWriter::WriteData()
         throw WriteError("surface triangle " + std::to_string(c) + " is not a boundary face of the volume mesh");
       }
       it->second.first = -1; // matched: a second triangle on the same face fails above
+      // Outward, as SimVascular's exteriors are: the tetrahedron's fourth vertex behind the face.
+      volume->GetCellPoints(it->second.second, tetIds);
+      vtkIdType apex = -1;
+      for (vtkIdType k = 0; k < 4; ++k)
+      {
+        const vtkIdType v = tetIds->GetId(k);
+        if (v != volumeId[ids->GetId(0)] && v != volumeId[ids->GetId(1)] && v != volumeId[ids->GetId(2)])
+        {
+          apex = v;
+        }
+      }
+      double p[4][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        volume->GetPoint(volumeId[ids->GetId(k)], p[k]);
+      }
+      volume->GetPoint(apex, p[3]);
+      double u[3], v[3], w[3], n[3];
+      vtkMath::Subtract(p[1], p[0], u);
+      vtkMath::Subtract(p[2], p[0], v);
+      vtkMath::Subtract(p[3], p[0], w);
+      vtkMath::Cross(u, v, n);
+      if (vtkMath::Dot(n, w) > 0.0)
+      {
+        const vtkIdType second = ids->GetId(1);
+        ids->SetId(1, ids->GetId(2));
+        ids->SetId(2, second);
+        flipped++;
+      }
       triangles->InsertNextCell(ids);
       faceElements->SetValue(c, static_cast<int>(it->second.second + 1));
       const int faceId = static_cast<int>(std::lround(faceIdsIn->GetComponent(c, 0)));
       faceIds->SetValue(c, faceId);
       cellsOfFace[faceId].push_back(c);
     }
+    vtkDebugMacro(<< flipped << " of " << nfaces << " surface triangles turned to face outward");
     exterior->SetPolys(triangles);
     exterior->GetPointData()->AddArray(exteriorNodeIds);
     exterior->GetCellData()->AddArray(faceElements);

@@ -10,8 +10,9 @@
  *
  * - `mesh-complete.mesh.vtu`: the volume mesh with `GlobalNodeID` (points) and
  *   `GlobalElementID`, `ModelRegionID` (cells), all 1-based: node k is point k-1;
- * - `mesh-complete.exterior.vtp`: the boundary, with `GlobalNodeID` of each point in the volume
- *   mesh, `GlobalElementID` of the tetrahedron each face bounds and `ModelFaceID`;
+ * - `mesh-complete.exterior.vtp`: the boundary, triangles turned to face outward, with
+ *   `GlobalNodeID` of each point in the volume mesh, `GlobalElementID` of the tetrahedron each
+ *   face bounds and `ModelFaceID`;
  * - `walls_combined.vtp`: the wall faces of the exterior;
  * - `mesh-surfaces/<face name>.vtp`: one file per ModelFaceID, same arrays.
  *

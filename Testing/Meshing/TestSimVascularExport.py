@@ -33,6 +33,17 @@ _, exterior2 = mt.check_mesh_complete(folder2, expected, vt.check, "from the sur
 vt.check(np.array_equal(np.asarray(exterior2.PointData["GlobalNodeID"]), np.asarray(exterior.PointData["GlobalNodeID"])),
          "from the surface: same GlobalNodeID as from VolumeMesh's boundary")
 
+# An inward-oriented surface (VMTK's test aorta is one) still gives an outward exterior.
+tube = IdealizedVessel(Shape=0, Radius=1.0, Length=6.0, Resolution=16)
+tube_surface = vt.fetch(tube, 0)
+inward = mt.source(mt.polydata(np.asarray(tube_surface.Points), vt.triangles(tube_surface)[:, ::-1],
+                               {"ModelFaceID": np.asarray(tube_surface.CellData["ModelFaceID"])}))
+inward_mesh = VolumeMesh(Input=inward, MaximumEdgeSize=0.6)
+folder4 = os.path.join(vt.output_dir(), "SimVascularExport", "inward")
+sm.writers.SimVascularMeshWriter(Input=OutputPort(inward_mesh, 0), Surface=OutputPort(inward_mesh, 1),
+                                 FileName=folder4).UpdatePipeline()
+mt.check_mesh_complete(folder4, {"wall_1": (1, True), "cap_2": (2, False), "cap_3": (3, False)}, vt.check, "inward tube")
+
 # A surface that is not the mesh's boundary is refused, and nothing is written.
 other = IdealizedVessel(Shape=0, Radius=1.0, Length=6.0, Resolution=16)
 folder3 = os.path.join(vt.output_dir(), "SimVascularExport", "mismatch")

@@ -131,6 +131,11 @@ def check_mesh_complete(folder, expected_faces, check, label):
     directed = np.concatenate([ext[:, [0, 1]], ext[:, [1, 2]], ext[:, [2, 0]]])
     _, counts = np.unique(np.sort(directed, axis=1), axis=0, return_counts=True)
     check(np.all(counts == 2), "%s: exterior watertight (every edge in two faces)" % label)
+    a, b, c = (points[ext[:, k] - 1] for k in range(3))
+    enclosed = np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
+    filled = tet_volumes(points, tets).sum()
+    check(abs(enclosed - filled) <= 1e-9 * filled,
+          "%s: exterior faces outward (encloses %.6g, tetrahedra %.6g)" % (label, enclosed, filled))
     face_ids = np.asarray(exterior.CellData["ModelFaceID"])
     total = 0
     for name, (face_id, is_wall) in expected_faces.items():
