@@ -4,7 +4,8 @@ add_executable(TestZeroD
   TestZeroDReferenceCases.cxx
   TestZeroDAnalytic.cxx
   TestZeroDOutput.cxx
-  TestZeroDInput.cxx)
+  TestZeroDInput.cxx
+  TestZeroDRobustness.cxx)
 target_link_libraries(TestZeroD PRIVATE VesselMorphZeroD GTest::gtest_main)
 target_compile_options(TestZeroD PRIVATE -Wall -Wextra)
 target_compile_definitions(TestZeroD PRIVATE

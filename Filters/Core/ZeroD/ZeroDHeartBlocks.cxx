@@ -537,9 +537,11 @@ private:
 
   void normalizeTwoHill(const std::string& chamber)
   {
-    // Scan the cycle at svZeroDSolver's resolution so the peak matches its normalization.
+    // Scan the cycle at svZeroDSolver's resolution (1e-5 s) so the peak matches its
+    // normalization; coarser only for absurdly long periods, to bound the work.
+    const double step = std::max(1e-5, period_ * 1e-7);
     double peak = 0.0;
-    for (double t = 0.0; t < period_; t += 1e-5)
+    for (double t = 0.0; t < period_; t += step)
     {
       peak = std::max(peak, twoHill(t));
     }
