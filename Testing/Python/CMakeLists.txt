@@ -8,7 +8,8 @@ set(python_tests
   TestStenosis
   TestAneurysm
   TestRenderMorphs
-  TestTortuosity)
+  TestTortuosity
+  TestClientServer)
 
 foreach (test IN LISTS python_tests)
   add_test(NAME "Python.${test}"

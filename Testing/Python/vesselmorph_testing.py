@@ -52,8 +52,9 @@ def finish():
     # Views hold OpenGL contexts: release them before the interpreter tears down (under Xvfb a
     # late release fails with GLXBadContext and a non-zero exit).
     import paraview.simple as simple
-    for view in simple.GetViews():
-        simple.Delete(view)
+    if sm.ActiveConnection is not None:
+        for view in simple.GetViews():
+            simple.Delete(view)
     if _failures:
         print("%d check(s) failed" % len(_failures))
         sys.exit(1)
