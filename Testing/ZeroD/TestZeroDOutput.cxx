@@ -178,3 +178,24 @@ TEST(ZeroDCommandLine, WritesCsvAndReportsBadInput)
   EXPECT_NE(message.str().find("Malformed JSON"), std::string::npos) << message.str();
   fs::remove_all(directory);
 }
+
+TEST(ZeroDOutput, CycleToCycleErrorAddsCyclesUntilCapsSettle)
+{
+  // Slow coronary bed (time constant ≫ period): more cycles than requested are needed.
+  Model model = singleVessel();
+  model.simulation.numberOfCardiacCycles = 2;
+  model.simulation.timePointsPerCycle = 11;
+  model.simulation.steadyInitial = false;
+  model.simulation.useCycleToCycleError = true;
+  model.simulation.cycleToCyclePercentError = 1.0;
+  BoundaryCondition coronary;
+  coronary.name = "OUT";
+  coronary.type = "CORONARY";
+  coronary.parameters = { { "Ra1", 100.0 }, { "Ra2", 100.0 }, { "Rv1", 100.0 }, { "Ca", 1e-3 },
+    { "Cc", 1e-3 }, { "Pim", ParameterValue({ 0.0, 1.0 }, { 0.0, 0.0 }) }, { "P_v", 0.0 } };
+  model.boundaryConditions[1] = coronary;
+  const Result result = solve(model);
+  EXPECT_TRUE(result.cycleToCycleConverged);
+  EXPECT_GT(result.simulatedCycles, 2);
+  EXPECT_EQ(result.times.size(), 11u);
+}

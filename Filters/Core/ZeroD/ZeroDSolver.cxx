@@ -500,6 +500,8 @@ Result solve(const Model& model)
     cycles = std::max(1,
       int(std::ceil(-net.largestWindkesselTimeConstant / period * std::log(cycleTolerance))));
   }
+  // svZeroDSolver adds cycles until converged; bounded here so a model that never settles ends.
+  const int maximumCycles = 10 * std::max(cycles, 10);
   const int stepsPerCycle = pointsPerCycle - 1;
   const double timeStep = period / double(stepsPerCycle);
   int lastStep = stepsPerCycle * cycles;
@@ -550,6 +552,11 @@ Result solve(const Model& model)
     }
     if (capsConverged(lastTwoCycles, pointsPerCycle, net.caps, cycleTolerance))
     {
+      break;
+    }
+    if (cycles >= maximumCycles)
+    {
+      result.cycleToCycleConverged = false;
       break;
     }
     lastStep += stepsPerCycle;

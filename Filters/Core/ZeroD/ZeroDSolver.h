@@ -45,6 +45,9 @@ struct Result
   /// Cardiac period and number of simulated cycles (after cycle-to-cycle extension).
   double cardiacPeriod = 0.0;
   int simulatedCycles = 0;
+  /// False if `use_cycle_to_cycle_error` was requested but the cap means still changed by more
+  /// than `sim_cycle_to_cycle_percent_error` after 10× the requested cycles (at least 100).
+  bool cycleToCycleConverged = true;
 
   /// Index of a variable by name, or -1.
   int variableIndex(const std::string& name) const;
