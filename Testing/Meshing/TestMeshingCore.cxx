@@ -14,11 +14,18 @@ using namespace vesselmorph::meshing;
 namespace
 {
 // Unit cube [0,1]^3 shifted by `offset`, 12 outward triangles; point ids start at `first`.
-void addCube(TriangleSoup& soup, const Point& offset, double size = 1.0)
+// Corners listed in `reuse` (local corner -> existing point id) are shared with earlier cubes.
+void addCube(TriangleSoup& soup, const Point& offset, double size = 1.0, std::map<int, std::int64_t> reuse = {})
 {
-  const auto first = static_cast<std::int64_t>(soup.points.size());
+  std::int64_t id[8];
   for (int i = 0; i < 8; ++i)
   {
+    if (reuse.count(i))
+    {
+      id[i] = reuse[i];
+      continue;
+    }
+    id[i] = static_cast<std::int64_t>(soup.points.size());
     soup.points.push_back({ offset[0] + size * (i & 1), offset[1] + size * ((i >> 1) & 1),
       offset[2] + size * ((i >> 2) & 1) });
   }
@@ -28,8 +35,8 @@ void addCube(TriangleSoup& soup, const Point& offset, double size = 1.0)
   int face = 1;
   for (const auto& q : quads)
   {
-    soup.triangles.push_back({ first + q[0], first + q[1], first + q[2] });
-    soup.triangles.push_back({ first + q[0], first + q[2], first + q[3] });
+    soup.triangles.push_back({ id[q[0]], id[q[1]], id[q[2]] });
+    soup.triangles.push_back({ id[q[0]], id[q[2]], id[q[3]] });
     soup.faceIds.push_back(face);
     soup.faceIds.push_back(face);
     ++face;
@@ -155,6 +162,34 @@ TEST(SelfIntersections, OverlappingCubesFoundDisjointCubesNot)
   }
   EXPECT_EQ(first, 6);
   EXPECT_EQ(second, 6);
+}
+
+TEST(SelfIntersections, NonManifoldContactIsNotAnIntersection)
+{
+  // Two cubes sharing only corner (1,1,1): a non-manifold vertex, no intersection.
+  TriangleSoup corner;
+  addCube(corner, { 0, 0, 0 });
+  addCube(corner, { 1, 1, 1 }, 1.0, { { 0, 7 } });
+  ASSERT_EQ(corner.points.size(), 15u);
+  auto q = measureSurface(corner.points, corner.triangles);
+  EXPECT_EQ(q.selfIntersections, 0);
+  EXPECT_EQ(q.nonManifoldEdges, 0);
+
+  // Sharing the edge x = y = 1: a non-manifold edge (four triangles), no intersection.
+  TriangleSoup edge;
+  addCube(edge, { 0, 0, 0 });
+  addCube(edge, { 1, 1, 0 }, 1.0, { { 0, 3 }, { 4, 7 } });
+  q = measureSurface(edge.points, edge.triangles);
+  EXPECT_EQ(q.selfIntersections, 0);
+  EXPECT_EQ(q.nonManifoldEdges, 1);
+
+  // A half-size cube in the corner (1,1,1), sharing that vertex: its faces lie on the big cube's
+  // faces, which is an intersection, also between the triangles at the shared vertex.
+  TriangleSoup inside;
+  addCube(inside, { 0, 0, 0 });
+  addCube(inside, { 0.5, 0.5, 0.5 }, 0.5, { { 7, 7 } });
+  q = measureSurface(inside.points, inside.triangles);
+  EXPECT_GT(q.selfIntersections, 0);
 }
 
 TEST(SelfIntersections, VertexPushedThroughTheOppositeFace)

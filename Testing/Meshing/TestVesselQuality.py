@@ -105,5 +105,7 @@ fin = np.vstack([tris, [[a, b, len(points)]]])
 fin_report = mt.fetch(VesselQuality(Input=mt.source(mt.polydata(fin_points, fin))))
 vt.check(mt.field(fin_report, "NonManifoldEdges") == 1 and mt.field(fin_report, "BoundaryEdges") == 2,
          "fin triangle: 1 non-manifold edge, 2 boundary edges")
+vt.check(mt.field(fin_report, "SelfIntersections") == 0,
+         "fin triangle: touching along the shared edge is no intersection (%g)" % mt.field(fin_report, "SelfIntersections"))
 
 vt.finish()

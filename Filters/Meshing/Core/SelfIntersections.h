@@ -27,8 +27,9 @@ struct SelfIntersectionReport
  * filtered) on a CGAL::Surface_mesh built from the triangles. Triangles with a repeated vertex
  * are left out (they bound no area; the caller counts them). Non-manifold or inconsistently
  * oriented input is reoriented and split at non-manifold vertices first
- * (CGAL::Polygon_mesh_processing::orient_polygon_soup); triangles that only touch at such a
- * split vertex are then reported as intersecting too.
+ * (CGAL::Polygon_mesh_processing::orient_polygon_soup); pairs that share a vertex or an edge of
+ * the input there are then tested again as neighbours (CGAL's own test), so touching along what
+ * they share is not an intersection.
  */
 SelfIntersectionReport findSelfIntersections(const std::vector<Point>& points, const std::vector<Triangle>& triangles);
 }
