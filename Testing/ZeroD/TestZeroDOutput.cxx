@@ -199,3 +199,15 @@ TEST(ZeroDOutput, CycleToCycleErrorAddsCyclesUntilCapsSettle)
   EXPECT_GT(result.simulatedCycles, 2);
   EXPECT_EQ(result.times.size(), 11u);
 }
+
+TEST(ZeroDOutput, ModelBuiltInCppWritesSolvableJson)
+{
+  Model model = singleVessel();
+  model.vessels[0].parameters["stenosis_coefficient"] = 2.0;
+  model.boundaryConditions[0] =
+    BoundaryCondition::flow("INFLOW", { 0.0, 0.5, 1.0 }, { 4.0, 6.0, 4.0 });
+  const Result direct = solve(model);
+  const Result viaJson = solve(parseModelText(toJson(model).dump()));
+  ASSERT_EQ(direct.y.cols(), viaJson.y.cols());
+  EXPECT_EQ((direct.y - viaJson.y).cwiseAbs().maxCoeff(), 0.0);
+}

@@ -230,6 +230,27 @@ TEST_P(ZeroDReferenceCase, MatchesSvZeroDSolver)
   EXPECT_GT(comparison.checked, 0);
 }
 
+TEST_P(ZeroDReferenceCase, JsonRoundTripKeepsTheModel)
+{
+  const std::string name = GetParam();
+  const fs::path input = casesDirectory() / (name + ".json");
+  if (!fs::exists(input))
+  {
+    GTEST_SKIP() << "svZeroDSolver cases not found at " << casesDirectory();
+  }
+  Model model;
+  try
+  {
+    model = readModelFile(input.string());
+  }
+  catch (const InputError& error)
+  {
+    GTEST_SKIP() << name << " is not a valid model here: " << error.what();
+  }
+  const nlohmann::json written = toJson(model);
+  EXPECT_EQ(toJson(parseModel(written)), written);
+}
+
 std::vector<std::string> casesOrPlaceholder()
 {
   std::vector<std::string> names = caseNames();

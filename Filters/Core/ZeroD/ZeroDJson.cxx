@@ -3,8 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 namespace vesselmorph::zerod
@@ -618,6 +620,215 @@ Model readModelFile(const std::string& path)
   catch (const InputError& error)
   {
     throw InputError(path + ": " + error.what());
+  }
+}
+
+namespace
+{
+
+json parametersToJson(const ParameterMap& parameters, const BlockTypeSpec& spec)
+{
+  json values = json::object();
+  for (const auto& [key, value] : parameters)
+  {
+    const ParameterSpec* parameter = spec.find(key);
+    const bool array = parameter && parameter->kind != ParameterKind::Scalar;
+    if (array)
+    {
+      values[key] = value.values;
+      if (value.isTimeSeries())
+      {
+        values["t"] = value.times;
+      }
+    }
+    else
+    {
+      values[key] = value.values.front();
+    }
+  }
+  return values;
+}
+
+json simulationToJson(const SimulationParameters& p)
+{
+  json sim = { { "number_of_cardiac_cycles", p.numberOfCardiacCycles },
+    { "number_of_time_pts_per_cardiac_cycle", p.timePointsPerCycle },
+    { "absolute_tolerance", p.absoluteTolerance },
+    { "maximum_nonlinear_iterations", p.maximumNonlinearIterations },
+    { "steady_initial", p.steadyInitial }, { "rho_infty", p.rhoInfinity },
+    { "output_all_cycles", p.outputAllCycles }, { "output_mean_only", p.outputMeanOnly },
+    { "output_variable_based", p.outputVariableBased },
+    { "output_derivative", p.outputDerivative }, { "output_interval", p.outputInterval },
+    { "use_cycle_to_cycle_error", p.useCycleToCycleError },
+    { "sim_cycle_to_cycle_percent_error", p.cycleToCyclePercentError } };
+  if (p.cardiacPeriod)
+  {
+    sim["cardiac_period"] = *p.cardiacPeriod;
+  }
+  return sim;
+}
+
+} // namespace
+
+json toJson(const Model& model)
+{
+  validateModel(model);
+  json output;
+  output["simulation_parameters"] = simulationToJson(model.simulation);
+
+  std::map<std::string, int> vesselIds;
+  std::set<int> usedIds;
+  json vessels = json::array();
+  for (size_t i = 0; i < model.vessels.size(); ++i)
+  {
+    const Vessel& vessel = model.vessels[i];
+    // Vessels built in C++ may leave the id unset: number them by position.
+    const int id = vessel.id >= 0 ? vessel.id : static_cast<int>(i);
+    if (!usedIds.insert(id).second)
+    {
+      throw InputError("Duplicate vessel_id " + std::to_string(id) + " (vessel '" + vessel.name +
+        "'); vessel ids must be unique to write svZeroDSolver JSON");
+    }
+    vesselIds[vessel.name] = id;
+    json entry = { { "vessel_id", id }, { "vessel_name", vessel.name },
+      { "vessel_length", vessel.length }, { "zero_d_element_type", vessel.type },
+      { "zero_d_element_values",
+        parametersToJson(vessel.parameters, requireBlockType(vessel.type, BlockCategory::Vessel, vessel.name)) } };
+    json bcs = json::object();
+    if (!vessel.inletBoundary.empty())
+      bcs["inlet"] = vessel.inletBoundary;
+    if (!vessel.outletBoundary.empty())
+      bcs["outlet"] = vessel.outletBoundary;
+    if (!bcs.empty())
+      entry["boundary_conditions"] = bcs;
+    vessels.push_back(std::move(entry));
+  }
+  output["vessels"] = std::move(vessels);
+
+  json bcs = json::array();
+  json coupling = json::array();
+  for (const auto& bc : model.boundaryConditions)
+  {
+    json values =
+      parametersToJson(bc.parameters, requireBlockType(bc.type, BlockCategory::BoundaryCondition, bc.name));
+    if (bc.closedLoopOutlet)
+      values["closed_loop_outlet"] = true;
+    if (bc.coupledBlock.empty())
+    {
+      bcs.push_back({ { "bc_name", bc.name }, { "bc_type", bc.type }, { "bc_values", values } });
+      continue;
+    }
+    const bool periodic = std::all_of(bc.parameters.begin(), bc.parameters.end(),
+      [](const auto& parameter) { return parameter.second.periodic; });
+    coupling.push_back({ { "name", bc.name }, { "type", bc.type },
+      { "location", bc.coupledAtInlet ? "inlet" : "outlet" },
+      { "connected_block", bc.coupledBlock }, { "periodic", periodic }, { "values", values } });
+  }
+  output["boundary_conditions"] = std::move(bcs);
+  if (!coupling.empty())
+    output["external_solver_coupling_blocks"] = std::move(coupling);
+
+  json junctions = json::array();
+  for (const auto& junction : model.junctions)
+  {
+    json entry = { { "junction_name", junction.name }, { "junction_type", junction.type } };
+    auto allVessels = [&](const std::vector<std::string>& names) {
+      return std::all_of(names.begin(), names.end(),
+        [&](const std::string& name) { return vesselIds.count(name) > 0; });
+    };
+    auto ids = [&](const std::vector<std::string>& names) {
+      std::vector<int> result;
+      for (const auto& name : names)
+        result.push_back(vesselIds.at(name));
+      return result;
+    };
+    if (allVessels(junction.inlets) && allVessels(junction.outlets))
+    {
+      entry["inlet_vessels"] = ids(junction.inlets);
+      entry["outlet_vessels"] = ids(junction.outlets);
+    }
+    else
+    {
+      entry["inlet_blocks"] = junction.inlets;
+      entry["outlet_blocks"] = junction.outlets;
+    }
+    if (!junction.parameters.empty())
+    {
+      entry["junction_values"] = parametersToJson(
+        junction.parameters, requireBlockType(junction.type, BlockCategory::Junction, junction.name));
+    }
+    junctions.push_back(std::move(entry));
+  }
+  output["junctions"] = std::move(junctions);
+
+  if (!model.valves.empty())
+  {
+    json valves = json::array();
+    for (const auto& valve : model.valves)
+    {
+      json params =
+        parametersToJson(valve.parameters, requireBlockType(valve.type, BlockCategory::Valve, valve.name));
+      params["upstream_block"] = valve.upstream;
+      params["downstream_block"] = valve.downstream;
+      valves.push_back({ { "type", valve.type }, { "name", valve.name }, { "params", params } });
+    }
+    output["valves"] = std::move(valves);
+  }
+  if (!model.chambers.empty())
+  {
+    json chambers = json::array();
+    for (const auto& chamber : model.chambers)
+    {
+      json entry = { { "type", chamber.type }, { "name", chamber.name },
+        { "values",
+          parametersToJson(
+            chamber.parameters, requireBlockType(chamber.type, BlockCategory::Chamber, chamber.name)) } };
+      if (chamber.activation)
+      {
+        json activation = { { "type", chamber.activation->type } };
+        for (const auto& [key, value] : chamber.activation->parameters)
+          activation[key] = value;
+        entry["activation_function"] = std::move(activation);
+      }
+      chambers.push_back(std::move(entry));
+    }
+    output["chambers"] = std::move(chambers);
+  }
+  if (model.closedLoopHeart)
+  {
+    const ClosedLoopHeart& heart = *model.closedLoopHeart;
+    output["closed_loop_blocks"] = json::array({ { { "closed_loop_type", "ClosedLoopHeartAndPulmonary" },
+      { "cardiac_cycle_period", heart.cardiacPeriod },
+      { "parameters",
+        parametersToJson(heart.parameters, *findBlockType("ClosedLoopHeartAndPulmonary")) },
+      { "outlet_blocks", heart.outletBlocks } } });
+  }
+  const InitialCondition& ic = model.initialCondition;
+  if (!ic.y.empty() || ic.pressureAll || ic.flowAll)
+  {
+    json initial = json::object();
+    for (const auto& [name, value] : ic.y)
+      initial[name] = value;
+    if (ic.pressureAll)
+      initial["pressure_all"] = *ic.pressureAll;
+    if (ic.flowAll)
+      initial["flow_all"] = *ic.flowAll;
+    output["initial_condition"] = std::move(initial);
+  }
+  if (!ic.ydot.empty())
+  {
+    output["initial_condition_d"] = ic.ydot;
+  }
+  return output;
+}
+
+void writeModelFile(const Model& model, const std::string& path)
+{
+  std::ofstream file(path);
+  file << toJson(model).dump(2) << '\n';
+  if (!file.flush())
+  {
+    throw InputError("Cannot write 0D model file '" + path + "'");
   }
 }
 

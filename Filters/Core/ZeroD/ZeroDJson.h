@@ -26,4 +26,14 @@ Model parseModelText(const std::string& text);
 /// Reads and parses a JSON file.
 Model readModelFile(const std::string& path);
 
+/**
+ * @brief svZeroDSolver JSON for a model (e.g. one built from centerlines), readable by
+ * svZeroDSolver and by parseModel(). Junctions list `inlet_vessels`/`outlet_vessels` by id when
+ * they join only vessels with ids, else `inlet_blocks`/`outlet_blocks` by name.
+ */
+nlohmann::json toJson(const Model& model);
+
+/// Writes toJson(model) to a file (indented).
+void writeModelFile(const Model& model, const std::string& path);
+
 } // namespace vesselmorph::zerod
