@@ -11,8 +11,7 @@
         faces and wall_[id] for the others. Each file is written to a temporary name and
         renamed. In pvpython:
         w = servermanager.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0),
-        Surface=OutputPort(mesh, 1), FileName="out/mesh-complete", ModelFileName="model.mdl");
-        w.UpdatePipeline()
+        FileName="out/mesh-complete", ModelFileName="model.mdl"); w.UpdatePipeline()
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -22,7 +21,8 @@
       <InputProperty name="Surface" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
-        <Documentation>Its boundary with ModelFaceID (output 1 of Volume Mesh, or the surface that was meshed).</Documentation>
+        <Documentation>Optional: its boundary with ModelFaceID (output 1 of Volume Mesh, or the surface that was meshed). Without it, the boundary comes from the BoundaryFaceID cell array that Volume Mesh puts on the tetrahedra.</Documentation>
+        <Hints><Optional /></Hints>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
         <FileListDomain name="files" />

@@ -8,10 +8,11 @@
         of the mesh are the input triangles and its first points are the input points. Open,
         non-manifold or self-intersecting input fails with an error saying what is wrong (run
         Vessel Quality to see where). Output 0 is the tetrahedral mesh with GlobalNodeID
-        (points), GlobalElementID and ModelRegionID (cells), 1-based as in SimVascular; output 1
+        (points), GlobalElementID and ModelRegionID (cells), 1-based as in SimVascular, and
+        BoundaryFaceID (4 components: ModelFaceID of the face opposite each vertex, -1 inside); output 1
         is its boundary surface with GlobalNodeID, ModelFaceID (from the input's ModelFaceID or
-        CellEntityIds) and GlobalElementID (the tetrahedron each face bounds). Connect both to
-        SimVascularMeshWriter to write a mesh-complete folder.
+        CellEntityIds) and GlobalElementID (the tetrahedron each face bounds). Output 0 alone is
+        enough for SimVascularMeshWriter to write a mesh-complete folder.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

@@ -220,6 +220,42 @@ vtkSmartPointer<vtkPolyData> subset(vtkPolyData* surface, const std::vector<vtkI
   return out;
 }
 
+/**
+ * The boundary recorded on the tetrahedra by vtkVolumeMeshFilter: cell array BoundaryFaceID,
+ * component k the ModelFaceID of the face opposite vertex k (-1 inside).
+ */
+vtkSmartPointer<vtkPolyData> boundaryFromFaceIds(vtkUnstructuredGrid* volume)
+{
+  vtkDataArray* faceIds = volume->GetCellData()->GetArray("BoundaryFaceID");
+  if (!faceIds || faceIds->GetNumberOfComponents() != 4)
+  {
+    throw WriteError("connect the boundary surface (input 1), or give a volume mesh with a 4-component "
+                     "BoundaryFaceID cell array (VolumeMesh output 0)");
+  }
+  vtkNew<vtkCellArray> triangles;
+  auto ids = intArray("ModelFaceID", 0);
+  vtkNew<vtkIdList> corners;
+  for (vtkIdType e = 0; e < volume->GetNumberOfCells(); ++e)
+  {
+    volume->GetCellPoints(e, corners);
+    for (int k = 0; k < 4; ++k)
+    {
+      const double id = faceIds->GetComponent(e, k);
+      if (id >= 0)
+      {
+        const vtkIdType tri[3] = { corners->GetId((k + 1) % 4), corners->GetId((k + 2) % 4), corners->GetId((k + 3) % 4) };
+        triangles->InsertNextCell(3, tri);
+        ids->InsertNextValue(static_cast<int>(std::lround(id)));
+      }
+    }
+  }
+  auto boundary = vtkSmartPointer<vtkPolyData>::New();
+  boundary->SetPoints(volume->GetPoints());
+  boundary->SetPolys(triangles);
+  boundary->GetCellData()->AddArray(ids);
+  return boundary;
+}
+
 /** Writes to a temporary name in the same folder, then renames (atomic on POSIX). */
 void writeXml(vtkXMLWriter* writer, vtkDataObject* data, const fs::path& path)
 {
@@ -262,22 +298,34 @@ vtkSimVascularMeshWriter::~vtkSimVascularMeshWriter()
 int vtkSimVascularMeshWriter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
 void vtkSimVascularMeshWriter::WriteData()
 {
   auto* volumeIn = vtkUnstructuredGrid::SafeDownCast(this->GetInput(0));
-  auto* surfaceIn = vtkPolyData::SafeDownCast(this->GetInput(1));
+  vtkSmartPointer<vtkPolyData> surfaceIn = vtkPolyData::SafeDownCast(this->GetInput(1));
   try
   {
     if (!this->FileName || !*this->FileName)
     {
       throw WriteError("no FileName (the mesh-complete folder to write)");
     }
-    if (!volumeIn || volumeIn->GetNumberOfCells() == 0 || !surfaceIn || surfaceIn->GetNumberOfPolys() == 0)
+    if (!volumeIn || volumeIn->GetNumberOfCells() == 0)
     {
-      throw WriteError("needs a tetrahedral mesh (input 0) and its boundary surface with ModelFaceID (input 1)");
+      throw WriteError("needs a tetrahedral mesh (input 0)");
+    }
+    if (!surfaceIn)
+    {
+      surfaceIn = boundaryFromFaceIds(volumeIn);
+    }
+    if (surfaceIn->GetNumberOfPolys() == 0)
+    {
+      throw WriteError("the boundary surface has no triangles");
     }
     const vtkIdType ntets = volumeIn->GetNumberOfCells();
     for (vtkIdType e = 0; e < ntets; ++e)
@@ -321,6 +369,7 @@ void vtkSimVascularMeshWriter::WriteData()
     vtkNew<vtkCellData> cellData;
     cellData->ShallowCopy(volumeIn->GetCellData());
     cellData->AddArray(elementIds);
+    cellData->RemoveArray("BoundaryFaceID"); // recorded in the exterior and face files instead
     if (!cellData->GetArray("ModelRegionID"))
     {
       auto regions = intArray("ModelRegionID", ntets);

@@ -3,9 +3,11 @@
  * @brief Writes a tetrahedral mesh as SimVascular's `mesh-complete` folder, ready for svSolver/svFSI.
  *
  * Input 0: the volume mesh (vtkUnstructuredGrid of tetrahedra, e.g. output 0 of
- * vtkVolumeMeshFilter). Input 1: its boundary surface, triangles with cell array
+ * vtkVolumeMeshFilter). Input 1 (optional): its boundary surface, triangles with cell array
  * `ModelFaceID` whose points coincide with points of the volume mesh (output 1 of
- * vtkVolumeMeshFilter, or the surface it meshed). FileName is the folder to write, conventionally
+ * vtkVolumeMeshFilter, or the surface it meshed); without it the boundary and its face ids come
+ * from the volume mesh's 4-component cell array `BoundaryFaceID` (as vtkVolumeMeshFilter writes
+ * it), which is not written to the .vtu. FileName is the folder to write, conventionally
  * `.../mesh-complete`; it is created when missing and holds
  *
  * - `mesh-complete.mesh.vtu`: the volume mesh with `GlobalNodeID` (points) and

@@ -20,6 +20,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -135,6 +136,27 @@ int vtkVolumeMeshFilter::RequestData(
     }
     volume->GetCellData()->AddArray(elementIds);
     volume->GetCellData()->AddArray(regionIds);
+    // The boundary faces on the tetrahedra themselves: component k = ModelFaceID of the face
+    // opposite vertex k, -1 inside.
+    vtkNew<vtkIntArray> boundaryFaceIds;
+    boundaryFaceIds->SetName("BoundaryFaceID");
+    boundaryFaceIds->SetNumberOfComponents(4);
+    boundaryFaceIds->SetNumberOfTuples(ntets);
+    boundaryFaceIds->FillValue(-1);
+    for (std::size_t f = 0; f < mesh.boundaryFaces.size(); ++f)
+    {
+      const auto e = mesh.boundaryTetrahedron[f];
+      const auto& tet = mesh.tetrahedra[e];
+      const auto& tri = mesh.boundaryFaces[f];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (std::find(tri.begin(), tri.end(), tet[k]) == tri.end())
+        {
+          boundaryFaceIds->SetTypedComponent(e, k, mesh.boundaryFaceIds[f]);
+        }
+      }
+    }
+    volume->GetCellData()->AddArray(boundaryFaceIds);
 
     // The boundary: the input points are the mesh's first points, so their ids carry over.
     const auto nsurf = static_cast<vtkIdType>(surface.soup.points.size());

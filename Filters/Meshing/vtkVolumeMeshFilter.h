@@ -12,8 +12,9 @@
  * ratio (`q`) by adding interior points.
  *
  * Output 0 (vtkUnstructuredGrid): the tetrahedra, positively oriented, with point array
- * `GlobalNodeID` and cell arrays `GlobalElementID` (both 1-based, SimVascular's numbering) and
- * `ModelRegionID` (1). Output 1 (vtkPolyData): the boundary, i.e. the input points and their
+ * `GlobalNodeID` and cell arrays `GlobalElementID` (both 1-based, SimVascular's numbering),
+ * `ModelRegionID` (1) and `BoundaryFaceID` (4 components: the ModelFaceID of the face opposite
+ * vertex k, -1 for interior faces). Output 1 (vtkPolyData): the boundary, i.e. the input points and their
  * point arrays with the input triangles, `GlobalNodeID` of the same points in output 0, cell
  * arrays `ModelFaceID` (from the input's ModelFaceID or CellEntityIds, else 1) and
  * `GlobalElementID` (the tetrahedron each face bounds).

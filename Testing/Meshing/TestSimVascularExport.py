@@ -33,6 +33,23 @@ _, exterior2 = mt.check_mesh_complete(folder2, expected, vt.check, "from the sur
 vt.check(np.array_equal(np.asarray(exterior2.PointData["GlobalNodeID"]), np.asarray(exterior.PointData["GlobalNodeID"])),
          "from the surface: same GlobalNodeID as from VolumeMesh's boundary")
 
+# The volume mesh alone: the boundary comes from its BoundaryFaceID array; same files.
+folder5 = os.path.join(vt.output_dir(), "SimVascularExport", "volume-only")
+sm.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0), FileName=folder5).UpdatePipeline()
+volume5, exterior5 = mt.check_mesh_complete(folder5, expected, vt.check, "volume only")
+vt.check(volume5.GetCellData().GetArray("BoundaryFaceID") is None, "volume only: BoundaryFaceID not written to the .vtu")
+
+
+def face_table(exterior):
+    nodes = np.asarray(exterior.PointData["GlobalNodeID"])
+    tris = vt.triangles(exterior)
+    return sorted(zip(map(tuple, np.sort(nodes[tris], axis=1)), np.asarray(exterior.CellData["ModelFaceID"]),
+                      np.asarray(exterior.CellData["GlobalElementID"])))
+
+
+vt.check(face_table(exterior5) == face_table(exterior),
+         "volume only: same exterior faces, face ids and elements as with the Surface input")
+
 # An inward-oriented surface (VMTK's test aorta is one) still gives an outward exterior.
 tube = IdealizedVessel(Shape=0, Radius=1.0, Length=6.0, Resolution=16)
 tube_surface = vt.fetch(tube, 0)

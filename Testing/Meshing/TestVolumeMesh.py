@@ -50,6 +50,15 @@ vt.check(np.array_equal(node_ids, np.arange(1, len(points) + 1)), "tube: GlobalN
 vt.check(np.array_equal(element_ids, np.arange(1, len(tets) + 1)), "tube: GlobalElementID is 1..M")
 vt.check(np.all(np.asarray(grid.CellData["ModelRegionID"]) == 1), "tube: ModelRegionID 1")
 
+# BoundaryFaceID: component k is the ModelFaceID of the face opposite vertex k (-1 inside).
+bfid = np.asarray(grid.CellData["BoundaryFaceID"])
+recorded = {}
+for e, k in zip(*np.nonzero(bfid >= 0)):
+    recorded[tuple(sorted(np.delete(tets[e], k)))] = bfid[e, k]
+expected_ids = {tuple(sorted(t)): f for t, f in zip(stris, np.asarray(surface.CellData["ModelFaceID"]))}
+vt.check(recorded == expected_ids, "tube: BoundaryFaceID names exactly the input triangles with their ModelFaceID (%d of %d)"
+         % (len(recorded), len(expected_ids)))
+
 # Output 1: the boundary with face ids and the tetrahedron of each face.
 boundary = mt.fetch(mesh, 1)
 btris = vt.triangles(boundary)

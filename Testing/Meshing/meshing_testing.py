@@ -144,7 +144,10 @@ def check_mesh_complete(folder, expected_faces, check, label):
         tris = global_triangles(part)
         check(len(ids) == np.sum(face_ids == face_id) and np.all(ids == face_id),
               "%s: %s.vtp holds the %d faces of ModelFaceID %d" % (label, name, len(ids), face_id))
-        check(part.CellData["GlobalElementID"] is not None, "%s: %s.vtp has GlobalElementID" % (label, name))
+        elements = part.GetCellData().GetArray("GlobalElementID")
+        check(elements is not None and np.array_equal(
+            np.sort(vtk_to_numpy(elements)), np.sort(np.asarray(exterior.CellData["GlobalElementID"])[face_ids == face_id])),
+            "%s: %s.vtp has the exterior's GlobalElementID of its faces" % (label, name))
         total += len(tris)
     check(total == len(ext), "%s: the face files partition the exterior (%d of %d)" % (label, total, len(ext)))
     wall_ids = [face_id for face_id, is_wall in expected_faces.values() if is_wall]
