@@ -261,6 +261,7 @@ int vtkVesselMorphFilter::RequestData(
       options.controlPointSpacing = this->ControlPointSpacing;
       model->Tree = vesselmorph::buildVesselTree(centerlines, radius, &model->Mesh, options);
       model->Binding = vesselmorph::SurfaceBinding::bind(model->Tree, model->Mesh);
+      model->Sections = std::make_unique<vesselmorph::SectionIndex>(model->Tree, model->Binding, model->Mesh);
       model->CenterlinePoints.resize(centerlines->GetNumberOfPoints());
       for (vtkIdType i = 0; i < centerlines->GetNumberOfPoints(); ++i)
       {
@@ -307,7 +308,7 @@ int vtkVesselMorphFilter::RequestData(
     std::vector<vesselmorph::SectionChange> changes(n);
     if (result.CenterlinePoints.empty())
     {
-      changes = vesselmorph::sectionChanges(model.Tree, model.Binding, where, model.Mesh, points);
+      changes = vesselmorph::sectionChanges(model.Tree, model.Binding, *model.Sections, where, model.Mesh, points);
     }
     else
     {

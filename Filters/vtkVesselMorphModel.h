@@ -5,11 +5,13 @@
 #ifndef vtkVesselMorphModel_h
 #define vtkVesselMorphModel_h
 
+#include "LumenMorphs.h"
 #include "SurfaceBinding.h"
 #include "VesselTree.h"
 
 #include "vtkType.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@ struct vtkVesselMorphModel
   vesselmorph::SurfaceMesh Mesh;
   vesselmorph::SurfaceBinding Binding;
   std::vector<vesselmorph::Vec3> CenterlinePoints; // the input centerline's points
+  std::unique_ptr<vesselmorph::SectionIndex> Sections;
   // What the model was built from.
   vtkMTimeType SurfaceTime = 0;
   vtkMTimeType CenterlinesTime = 0;

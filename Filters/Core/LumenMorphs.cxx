@@ -292,21 +292,11 @@ Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle
 }
 }
 
-std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
-  const std::vector<TreeLocation>& where, const SurfaceMesh& mesh, const std::vector<Vec3>& after)
+SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh)
+  : Spans(tree.branches().size())
+  , Widest(tree.branches().size(), 0.0)
 {
-  // Each wall triangle's arc-length span on each branch it touches, sorted by where it starts:
-  // the triangles a section plane can cut are those whose span contains the section's place.
-  struct Span
-  {
-    double begin, end;
-    int triangle;
-    bool operator<(const Span& other) const { return begin < other.begin; }
-  };
   const auto& vertices = binding.vertices();
-  const size_t branches = tree.branches().size();
-  std::vector<std::vector<Span>> spans(branches);
-  std::vector<double> widest(branches, 0.0);
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
   {
     const auto& tri = mesh.triangles[t];
@@ -327,16 +317,37 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
           span.end = std::max(span.end, vertices[id].s);
         }
       }
-      widest[v.branch] = std::max(widest[v.branch], span.end - span.begin);
-      spans[v.branch].push_back(span);
+      Widest[v.branch] = std::max(Widest[v.branch], span.end - span.begin);
+      Spans[v.branch].push_back(span);
     }
   }
-  for (auto& list : spans)
+  for (auto& list : Spans)
   {
     std::sort(list.begin(), list.end());
   }
+}
+
+void SectionIndex::triangles(int branch, double s, double margin, std::vector<int>& out) const
+{
+  out.clear();
+  const auto& list = Spans[branch];
+  auto it = std::lower_bound(list.begin(), list.end(), Span{ s - Widest[branch] - margin, 0.0, 0 });
+  for (; it != list.end() && it->begin <= s + margin; ++it)
+  {
+    if (it->end >= s - margin)
+    {
+      out.push_back(it->triangle);
+    }
+  }
+}
+
+std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
+  const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
+  const std::vector<Vec3>& after)
+{
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
-  std::vector<std::pair<double, double>> movedRange(branches, { Infinity, -Infinity });
+  const auto& vertices = binding.vertices();
+  std::vector<std::pair<double, double>> movedRange(tree.branches().size(), { Infinity, -Infinity });
   for (size_t i = 0; i < vertices.size(); ++i)
   {
     if (vertices[i].branch >= 0 && after[i] != mesh.points[i])
@@ -361,18 +372,9 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
       {
         continue;
       }
-      // Projections onto a curved centerline shift a little along it: a margin of a quarter radius.
-      const double margin = 0.25 * r;
-      const auto& list = spans[loc.branch];
-      selected.clear();
-      auto it = std::lower_bound(list.begin(), list.end(), Span{ loc.s - widest[loc.branch] - margin, 0.0, 0 });
-      for (; it != list.end() && it->begin <= loc.s + margin; ++it)
-      {
-        if (it->end >= loc.s - margin)
-        {
-          selected.push_back(it->triangle);
-        }
-      }
+      // A point of the normal plane projects onto the centerline at this very place (for curvature
+      // radii above the lumen radius), so a triangle the plane cuts spans it; the margin is for rounding.
+      index.triangles(loc.branch, loc.s, 1e-3 * r, selected);
       const Vec3 c = tree.position(loc.branch, loc.s);
       const Vec3 n = tree.tangent(loc.branch, loc.s);
       const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);

@@ -87,6 +87,29 @@ std::vector<Vec3> vertexNormals(const SurfaceMesh& mesh, int smoothing = 0);
 int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after);
 
 /**
+ * @brief Each wall triangle's arc-length span on each branch it touches, sorted: the triangles
+ * that a section plane normal to the centerline can cut at a place are those spanning it.
+ * Built once per surface binding.
+ */
+class SectionIndex
+{
+public:
+  SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh);
+  /** The triangles of `branch` whose span contains s (within `margin`). */
+  void triangles(int branch, double s, double margin, std::vector<int>& out) const;
+
+private:
+  struct Span
+  {
+    double begin, end;
+    int triangle;
+    bool operator<(const Span& other) const { return begin < other.begin; }
+  };
+  std::vector<std::vector<Span>> Spans;
+  std::vector<double> Widest;
+};
+
+/**
  * @brief How the lumen changed at each centerline point: the ratios of the plane section normal
  * to the centerline (cut from the wall triangles of the same branch that span that place)
  * after and before.
@@ -97,7 +120,8 @@ struct SectionChange
   double areaScale = 1.0;   // section area
 };
 std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
-  const std::vector<TreeLocation>& where, const SurfaceMesh& mesh, const std::vector<Vec3>& after);
+  const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
+  const std::vector<Vec3>& after);
 }
 
 #endif
