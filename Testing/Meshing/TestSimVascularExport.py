@@ -37,7 +37,7 @@ vt.check(np.array_equal(np.asarray(exterior2.PointData["GlobalNodeID"]), np.asar
 folder5 = os.path.join(vt.output_dir(), "SimVascularExport", "volume-only")
 sm.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0), FileName=folder5).UpdatePipeline()
 volume5, exterior5 = mt.check_mesh_complete(folder5, expected, vt.check, "volume only")
-vt.check(volume5.GetCellData().GetArray("BoundaryFaceID") is None, "volume only: BoundaryFaceID not written to the .vtu")
+vt.check(mt.cell_array(volume5, "BoundaryFaceID") is None, "volume only: BoundaryFaceID not written to the .vtu")
 
 
 def face_table(exterior):

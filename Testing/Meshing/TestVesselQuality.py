@@ -31,7 +31,7 @@ vt.check(np.all(np.asarray(report.CellData["SelfIntersecting"]) == 0), "tube: no
 surface = vt.fetch(tube, 0)
 vt.check(report.GetNumberOfCells() == surface.GetNumberOfCells() and
          np.array_equal(np.asarray(report.Points), np.asarray(surface.Points)) and
-         report.GetCellData().GetArray("ModelFaceID") is not None, "tube: output is the input surface with its arrays")
+         mt.cell_array(report, "ModelFaceID") is not None, "tube: output is the input surface with its arrays")
 
 # Angle and aspect ratio agree with VTK's Verdict measures (an independent implementation).
 verdict = vtkMeshQuality()

@@ -16,6 +16,12 @@ def field(data, name):
     return array.GetTuple1(0)
 
 
+def cell_array(data, name):
+    """A cell array of a (wrapped) data set, or None (dsa's CellData[name] is never None)."""
+    vtk_object = data.VTKObject if hasattr(data, "VTKObject") else data
+    return vtk_object.GetCellData().GetArray(name)
+
+
 def polydata(points, triangles, cell_arrays=None):
     """A vtkPolyData of triangles from numpy arrays."""
     poly = vtkPolyData()
@@ -144,7 +150,7 @@ def check_mesh_complete(folder, expected_faces, check, label):
         tris = global_triangles(part)
         check(len(ids) == np.sum(face_ids == face_id) and np.all(ids == face_id),
               "%s: %s.vtp holds the %d faces of ModelFaceID %d" % (label, name, len(ids), face_id))
-        elements = part.GetCellData().GetArray("GlobalElementID")
+        elements = cell_array(part, "GlobalElementID")
         check(elements is not None and np.array_equal(
             np.sort(vtk_to_numpy(elements)), np.sort(np.asarray(exterior.CellData["GlobalElementID"])[face_ids == face_id])),
             "%s: %s.vtp has the exterior's GlobalElementID of its faces" % (label, name))
