@@ -7,5 +7,6 @@ add_test(NAME GUI.LoadsPlugin
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGuiScript.cmake")
 set_tests_properties(GUI.LoadsPlugin PROPERTIES
   TIMEOUT 300
+  RESOURCE_LOCK display
   ENVIRONMENT
     "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:VesselMorph>;VESSELMORPH_GUI_RESULT=${gui_result};VESSELMORPH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")

@@ -27,3 +27,8 @@ add_test(NAME Batch.TestIdealizedVessel
 get_test_property(Python.TestIdealizedVessel ENVIRONMENT python_test_environment)
 set_tests_properties(Batch.TestIdealizedVessel PROPERTIES
   TIMEOUT 300 SKIP_RETURN_CODE 125 ENVIRONMENT "${python_test_environment}")
+
+# Tests that open render windows take turns on the one X server (concurrent GLX windows under
+# Xvfb have aborted at window creation here).
+set_tests_properties(Python.TestRenderIdealizedVessel Python.TestRenderMorphs Python.TestTortuosity
+  PROPERTIES RESOURCE_LOCK display)
