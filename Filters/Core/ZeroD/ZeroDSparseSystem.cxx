@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 namespace vesselmorph::zerod
 {
@@ -79,15 +78,11 @@ void SparseSystem::residual(
 void SparseSystem::solve(double ydotCoefficient, double yCoefficient,
   const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool allowStaleFactorization)
 {
-  if (!(allowStaleFactorization && !factorizedValues_.empty()))
+  if (allowStaleFactorization && !factorizedValues_.empty())
   {
-    refactorizeIfChanged(ydotCoefficient, yCoefficient);
+    x = lu_.solve(rhs);
+    return;
   }
-  substitute(rhs, x);
-}
-
-void SparseSystem::refactorizeIfChanged(double ydotCoefficient, double yCoefficient)
-{
   double* values = jacobian_.valuePtr();
   const size_t nonZeros = e_.size();
   for (size_t k = 0; k < nonZeros; ++k)
@@ -106,80 +101,8 @@ void SparseSystem::refactorizeIfChanged(double ydotCoefficient, double yCoeffici
                         "conditions and parameters");
     }
     factorizedValues_.assign(values, values + nonZeros);
-    extractFactors();
   }
-}
-
-void SparseSystem::extractFactors()
-{
-  // SparseLU keeps L in supernodes (whose diagonal blocks also hold U's upper part) and the
-  // rest of U in a sparse matrix; both are read through their public views.
-  const auto& supernodes = lu_.matrixL().m_mapL;
-  const auto& upperOutside = lu_.matrixU().m_mapU;
-  lower_ = Factor{};
-  upper_ = Factor{};
-  diagonal_.assign(size_, 0.0);
-  for (int col = 0; col < size_; ++col)
-  {
-    lower_.start.push_back(static_cast<int>(lower_.row.size()));
-    upper_.start.push_back(static_cast<int>(upper_.row.size()));
-    using SupernodeIterator = std::decay_t<decltype(supernodes)>::InnerIterator;
-    for (SupernodeIterator it(supernodes, col); it; ++it)
-    {
-      const int row = static_cast<int>(it.row());
-      if (row == col)
-      {
-        diagonal_[col] = it.value();
-      }
-      else
-      {
-        Factor& factor = row > col ? lower_ : upper_;
-        factor.row.push_back(row);
-        factor.value.push_back(it.value());
-      }
-    }
-    using UpperIterator = std::decay_t<decltype(upperOutside)>::InnerIterator;
-    for (UpperIterator it(upperOutside, col); it; ++it)
-    {
-      upper_.row.push_back(static_cast<int>(it.row()));
-      upper_.value.push_back(it.value());
-    }
-  }
-  lower_.start.push_back(static_cast<int>(lower_.row.size()));
-  upper_.start.push_back(static_cast<int>(upper_.row.size()));
-}
-
-void SparseSystem::substitute(const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
-{
-  // x = Pc⁻¹ · U⁻¹ · L⁻¹ · Pr · rhs, as SparseLU::solve.
-  const auto& rowPermutation = lu_.rowsPermutation().indices();
-  const auto& colPermutation = lu_.colsPermutation().indices();
-  work_.resize(size_);
-  for (int i = 0; i < size_; ++i)
-  {
-    work_[rowPermutation[i]] = rhs[i];
-  }
-  for (int col = 0; col < size_; ++col)
-  {
-    const double value = work_[col];
-    for (int k = lower_.start[col]; k < lower_.start[col + 1]; ++k)
-    {
-      work_[lower_.row[k]] -= lower_.value[k] * value;
-    }
-  }
-  for (int col = size_ - 1; col >= 0; --col)
-  {
-    const double value = work_[col] /= diagonal_[col];
-    for (int k = upper_.start[col]; k < upper_.start[col + 1]; ++k)
-    {
-      work_[upper_.row[k]] -= upper_.value[k] * value;
-    }
-  }
-  x.resize(size_);
-  for (int i = 0; i < size_; ++i)
-  {
-    x[i] = work_[colPermutation[i]];
-  }
+  x = lu_.solve(rhs);
 }
 
 } // namespace vesselmorph::zerod

@@ -18,8 +18,7 @@ namespace vesselmorph::zerod
  * builds the compressed pattern and runs the LU's symbolic analysis. Afterwards entries are
  * addressed by (row, column) with a short binary search in the column. The numerical
  * factorization is reused while the Jacobian values do not change (linear models) and, on
- * request, for chord Newton steps of nonlinear models. Repeated solves use a plain copy of the
- * LU factors, several times faster than SparseLU's supernodal solve on these small networks.
+ * request, for chord Newton steps of nonlinear models.
  */
 class SparseSystem
 {
@@ -49,18 +48,6 @@ public:
 
 private:
   double& entry(std::vector<double>& values, int row, int col);
-  void refactorizeIfChanged(double ydotCoefficient, double yCoefficient);
-  void substitute(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
-  /// Copies the LU factors into plain compressed columns for fast repeated solves.
-  void extractFactors();
-
-  /// @brief A triangular factor in compressed columns (without its diagonal).
-  struct Factor
-  {
-    std::vector<int> start;
-    std::vector<int> row;
-    std::vector<double> value;
-  };
 
   int size_;
   bool recording_ = true;
@@ -72,10 +59,6 @@ private:
   Eigen::VectorXd c_;
   std::vector<double> factorizedValues_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
-  Factor lower_; ///< unit lower triangular L
-  Factor upper_; ///< strictly upper part of U
-  std::vector<double> diagonal_; ///< diagonal of U
-  Eigen::VectorXd work_;
 };
 
 } // namespace vesselmorph::zerod
