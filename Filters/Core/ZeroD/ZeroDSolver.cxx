@@ -356,9 +356,14 @@ public:
     }
   }
 
-  State step(const State& old, double time)
+  /// Advances `state` from `time` by one time step (in place, reusing buffers).
+  void step(State& state, double time)
   {
-    State next{ old.y, old.ydot * (1.0 - 1.0 / gamma_) };
+    old_.y = state.y;
+    old_.ydot = state.ydot;
+    const State& old = old_;
+    State& next = state; // predictor: same y, consistent ẏ
+    next.ydot *= 1.0 - 1.0 / gamma_;
     const double stageTime = time + alphaF_ * timeStep_;
     for (auto& block : net_.blocks)
     {
@@ -378,7 +383,7 @@ public:
       const double maxResidual = residual_.cwiseAbs().maxCoeff();
       if (maxResidual < tolerance_)
       {
-        return next;
+        return;
       }
       if (!std::isfinite(maxResidual) || iteration == maxIterations_ - 1)
       {
@@ -432,6 +437,7 @@ private:
   double tolerance_;
   int maxIterations_;
   bool chordNewton_;
+  State old_;
   Eigen::VectorXd yStage_, ydotStage_, residual_, increment_;
 };
 
@@ -480,7 +486,7 @@ Result solve(const Model& model)
     Integrator steady(net, steadyStep, sim);
     for (int i = 0; i < 31; ++i)
     {
-      state = steady.step(state, steadyStep * i);
+      steady.step(state, steadyStep * i);
     }
     for (auto& block : net.blocks)
       block->setSteady(false);
@@ -533,7 +539,7 @@ Result solve(const Model& model)
   {
     for (; step < lastStep; ++step)
     {
-      state = integrator.step(state, timeStep * step);
+      integrator.step(state, timeStep * step);
       history[(step + 1) % historySize] = state;
       if (sim.outputAllCycles && (step + 1) % sim.outputInterval == 0)
       {
