@@ -160,7 +160,8 @@ struct ClosedLoopHeart
   std::vector<std::string> outletBlocks;
 };
 
-/// @brief Initial values by variable name ("pressure:A:B", "Vc:ventricle", ...).
+/// @brief Initial values by variable name ("pressure:A:B", "Vc:ventricle", ...); names that
+/// match no variable are ignored, as svZeroDSolver does. Unlisted variables start at 0.
 struct InitialCondition
 {
   std::map<std::string, double> y;
