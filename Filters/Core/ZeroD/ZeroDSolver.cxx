@@ -467,6 +467,36 @@ bool capsConverged(const std::vector<State>& lastTwoCycles, int pointsPerCycle,
   return true;
 }
 
+/// svZeroDSolver's steady initial condition: 31 steps of T/10 on the steady problem (mean
+/// inputs, Windkessel capacitances off, steady coronary equations).
+void solveSteadyProblem(Network& net, const SimulationParameters& sim, double period, State& state)
+{
+  for (auto& block : net.blocks)
+    block->setSteady(true);
+  const double steadyStep = period / 10.0;
+  Integrator steady(net, steadyStep, sim);
+  for (int i = 0; i < 31; ++i)
+  {
+    steady.step(state, steadyStep * i);
+  }
+  for (auto& block : net.blocks)
+    block->setSteady(false);
+}
+
+/// Copies the output states into the result's columns.
+void storeStates(const std::vector<State>& states, Result& result)
+{
+  const int columns = static_cast<int>(states.size());
+  const int size = static_cast<int>(result.variableNames.size());
+  result.y.resize(size, columns);
+  result.ydot.resize(size, columns);
+  for (int j = 0; j < columns; ++j)
+  {
+    result.y.col(j) = states[j].y;
+    result.ydot.col(j) = states[j].ydot;
+  }
+}
+
 } // namespace
 
 Result solve(const Model& model)
@@ -479,17 +509,7 @@ Result solve(const Model& model)
 
   if (sim.steadyInitial)
   {
-    // svZeroDSolver: 31 steps of T/10 on the steady problem (mean inputs, no RCR capacitance).
-    for (auto& block : net.blocks)
-      block->setSteady(true);
-    const double steadyStep = period / 10.0;
-    Integrator steady(net, steadyStep, sim);
-    for (int i = 0; i < 31; ++i)
-    {
-      steady.step(state, steadyStep * i);
-    }
-    for (auto& block : net.blocks)
-      block->setSteady(false);
+    solveSteadyProblem(net, sim, period, state);
   }
   for (auto& block : net.blocks)
   {
@@ -580,15 +600,8 @@ Result solve(const Model& model)
     }
   }
 
-  const int columns = static_cast<int>(outputStates.size());
+  storeStates(outputStates, result);
   result.times = std::move(outputTimes);
-  result.y.resize(net.size(), columns);
-  result.ydot.resize(net.size(), columns);
-  for (int j = 0; j < columns; ++j)
-  {
-    result.y.col(j) = outputStates[j].y;
-    result.ydot.col(j) = outputStates[j].ydot;
-  }
   return result;
 }
 
