@@ -11,7 +11,9 @@
         faces and wall_[id] for the others. Each file is written to a temporary name and
         renamed. In pvpython:
         w = servermanager.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0),
-        FileName="out/mesh-complete", ModelFileName="model.mdl"); w.UpdatePipeline()
+        FileName="out/mesh-complete", ModelFileName="model.mdl"); w.UpdatePipeline(), or
+        SaveData("out/case.mesh-complete", proxy=OutputPort(mesh, 0)) (File > Save Data in the GUI:
+        the extension .mesh-complete selects this writer).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -32,6 +34,10 @@
         <FileListDomain name="files" />
         <Documentation>SimVascular model file (.mdl) naming the faces; empty for wall_[id] / cap_[id].</Documentation>
       </StringVectorProperty>
+      <Hints>
+        <!-- A folder, not a file: File > Save Data or SaveData("case.mesh-complete", mesh) writes the folder case.mesh-complete/. -->
+        <WriterFactory extensions="mesh-complete" file_description="SimVascular mesh-complete folder" />
+      </Hints>
     </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -7,7 +7,7 @@ import numpy as np
 import meshing_testing as mt
 import vesselmorph_testing as vt
 from paraview import servermanager as sm
-from paraview.simple import IdealizedVessel, OutputPort, VolumeMesh
+from paraview.simple import IdealizedVessel, OutputPort, SaveData, VolumeMesh
 
 vt.require_plugin()
 
@@ -49,6 +49,12 @@ def face_table(exterior):
 
 vt.check(face_table(exterior5) == face_table(exterior),
          "volume only: same exterior faces, face ids and elements as with the Surface input")
+
+# SaveData / File > Save Data pick the writer by the extension .mesh-complete (a folder).
+saved = os.path.join(vt.output_dir(), "SimVascularExport", "case.mesh-complete")
+SaveData(saved, proxy=OutputPort(mesh, 0))
+_, exterior6 = mt.check_mesh_complete(saved, expected, vt.check, "SaveData")
+vt.check(face_table(exterior6) == face_table(exterior), "SaveData: the same exterior as the writer proxy")
 
 # An inward-oriented surface (VMTK's test aorta is one) still gives an outward exterior.
 tube = IdealizedVessel(Shape=0, Radius=1.0, Length=6.0, Resolution=16)
