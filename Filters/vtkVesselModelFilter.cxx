@@ -86,6 +86,7 @@ int vtkVesselModelFilter::RequestData(
     const auto tree = vesselmorph::buildVesselTree(centerlines, radius, &mesh, options);
     this->UpdateProgress(0.5);
     const auto binding = vesselmorph::SurfaceBinding::bind(tree, mesh);
+    binding.checkFit(tree);
 
     boundSurface->ShallowCopy(surface);
     const auto n = static_cast<vtkIdType>(mesh.points.size());

@@ -261,6 +261,7 @@ int vtkVesselMorphFilter::RequestData(
       options.controlPointSpacing = this->ControlPointSpacing;
       model->Tree = vesselmorph::buildVesselTree(centerlines, radius, &model->Mesh, options);
       model->Binding = vesselmorph::SurfaceBinding::bind(model->Tree, model->Mesh);
+      model->Binding.checkFit(model->Tree);
       model->Sections = std::make_unique<vesselmorph::SectionIndex>(model->Tree, model->Binding, model->Mesh);
       model->CenterlinePoints.resize(centerlines->GetNumberOfPoints());
       for (vtkIdType i = 0; i < centerlines->GetNumberOfPoints(); ++i)

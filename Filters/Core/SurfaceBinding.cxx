@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <string>
 
 namespace vesselmorph
@@ -242,6 +243,41 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
     }
   }
   return binding;
+}
+
+double SurfaceBinding::checkFit(const VesselTree& tree) const
+{
+  std::vector<double> ratios;
+  for (const auto& v : Vertices)
+  {
+    if (v.cap < 0 && v.branch >= 0)
+    {
+      ratios.push_back(v.distance / tree.radius(v.branch, v.s));
+    }
+  }
+  if (ratios.empty())
+  {
+    throw InputError("the surface has no wall vertex near the centerlines");
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  if (median > 4.0 || median < 0.25)
+  {
+    std::ostringstream msg;
+    msg << "the wall lies a median " << median << " centerline radii from the centerlines (about 1 expected): ";
+    const double decades = std::log10(median);
+    if (std::abs(std::abs(decades) - 1.0) < 0.2)
+    {
+      msg << "the centerlines and the surface look like they are in different units (mm versus cm: a factor of "
+          << (median > 1.0 ? "10" : "1/10") << "); scale one of them";
+    }
+    else
+    {
+      msg << "the centerlines do not lie inside this surface, or their radius array is in other units";
+    }
+    throw InputError(msg.str());
+  }
+  return median;
 }
 
 std::vector<std::vector<double>> SurfaceBinding::measureRadius(const VesselTree& tree) const

@@ -59,6 +59,13 @@ public:
    */
   std::vector<std::vector<double>> measureRadius(const VesselTree& tree) const;
 
+  /**
+   * Median over wall vertices of their distance to the tree over the local radius: about 1 when
+   * the centerline lies inside the surface and both use the same units. Throws InputError, naming
+   * the likely cause (a factor of 10 is mm versus cm), when it is below 1/4 or above 4.
+   */
+  double checkFit(const VesselTree& tree) const;
+
 private:
   std::vector<VertexBinding> Vertices;
   std::vector<Cap> Caps;

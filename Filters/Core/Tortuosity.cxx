@@ -53,6 +53,13 @@ int handleControlPoint(const VesselTree& tree, const std::vector<bool>& pinned, 
   {
     throw InputError("every control point is pinned: nothing can move (unpin some, e.g. PinEndpoints off)");
   }
+  if (distance > 3.0 * controls[nearest].radius)
+  {
+    std::ostringstream msg;
+    msg << "HandlePosition is " << distance << " from the nearest control point, more than three lumen radii ("
+        << controls[nearest].radius << "): grab the vessel on or near its centerline";
+    throw InputError(msg.str());
+  }
   if (nearest != nearestFree && distance < 0.5 * controls[nearest].radius && freeDistance > 2.0 * distance)
   {
     std::ostringstream msg;

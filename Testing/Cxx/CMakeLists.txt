@@ -5,3 +5,11 @@ add_executable(TestVesselMorphCore
   TestTortuosity.cxx)
 target_link_libraries(TestVesselMorphCore PRIVATE VesselMorphCore GTest::gtest_main)
 gtest_discover_tests(TestVesselMorphCore TEST_PREFIX "Core.")
+
+if (VESSELMORPH_BUILD_PLUGIN)
+  # The VTK filters on bad input: messages, failed requests, untouched inputs.
+  add_executable(TestFilterBadInput TestFilterBadInput.cxx)
+  target_link_libraries(TestFilterBadInput PRIVATE VesselMorph::Filters VTK::CommonCore VTK::CommonDataModel
+    GTest::gtest_main)
+  gtest_discover_tests(TestFilterBadInput TEST_PREFIX "Filters.")
+endif ()

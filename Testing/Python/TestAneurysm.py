@@ -60,7 +60,7 @@ vt.check(np.array_equal(np.asarray(chained.CellData["ModelFaceID"]), np.asarray(
          "chain: ModelFaceID passed through")
 cl = vt.fetch(a2, 1)
 for array in ("BranchId", "BifurcationId", "Path", "CenterlineId", "GlobalNodeId", "CenterlineSectionArea"):
-    vt.check(cl.PointData[array] is not None, "chain: centerline array %s" % array)
+    vt.check(vt.has_array(cl, "POINTS", array), "chain: centerline array %s" % array)
 vt.check(vt.signed_volume(np.asarray(chained.Points), vt.triangles(chained)) >
          vt.signed_volume(np.asarray(ybefore.Points), vt.triangles(ybefore)), "chain: two bulges add volume")
 

@@ -58,7 +58,7 @@ for name, props in SHAPES.items():
     area = np.asarray(centerlines.PointData["CenterlineSectionArea"])
     vt.check(np.allclose(area, math.pi * radius ** 2), "%s: CenterlineSectionArea = pi r^2" % name)
     for array in ("BranchId", "BifurcationId", "Path", "CenterlineId", "GlobalNodeId"):
-        vt.check(centerlines.PointData[array] is not None, "%s: centerline array %s" % (name, array))
+        vt.check(vt.has_array(centerlines, "POINTS", array), "%s: centerline array %s" % (name, array))
     inside = vtkSelectEnclosedPoints()
     query = vtkPolyData()
     pts = vtkPoints()

@@ -46,7 +46,7 @@ for p in (30, 50, 70, 90):
     vt.check_close(r[centre], math.sqrt(1 - p / 100.0), 0.02, "p=%d: centerline radius updated" % p)
     vt.check(np.all(area[np.abs(z - 10) > 4 * sigma + 1] == area[0]), "p=%d: far centerline areas unchanged" % p)
     for array in ("BranchId", "Path", "GlobalNodeId", "CenterlineId"):
-        vt.check(c.PointData[array] is not None, "p=%d: centerline array %s passed" % (p, array))
+        vt.check(vt.has_array(c, "POINTS", array), "p=%d: centerline array %s passed" % (p, array))
 
 # Cosine profile: zero beyond 2 sigma, same exact centre.
 cosine = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 10],
@@ -88,7 +88,7 @@ for p in (50, 70):
     vt.check_close(ratio, 1 - p / 100.0, 0.02 * (1 - p / 100.0), "SimVascular demo: p=%d area ratio at the centre" % p)
     out = vt.fetch(rs, 0)
     vt.check(out.GetNumberOfPoints() == real_before.GetNumberOfPoints() and
-             out.CellData["ModelFaceID"] is not None and out.CellData["Normals"] is not None,
+             vt.has_array(out, "CELLS", "ModelFaceID") and vt.has_array(out, "CELLS", "Normals"),
              "SimVascular demo: points and arrays (ModelFaceID, Normals) kept")
 
 vt.finish()

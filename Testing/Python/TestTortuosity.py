@@ -28,7 +28,7 @@ def check_surface(label, before, out):
         centre = cap.mean(axis=0)
         normal = np.linalg.svd(cap - centre)[2][2]
         vt.check(np.abs((cap - centre) @ normal).max() < 1e-9, "%s: cap %d planar" % (label, face))
-    vt.check(out.CellData["ModelFaceID"] is not None, "%s: ModelFaceID passed" % label)
+    vt.check(vt.has_array(out, "CELLS", "ModelFaceID"), "%s: ModelFaceID passed" % label)
 
 
 vessel = IdealizedVessel(Shape=0, Radius=1.0, Length=20.0, Resolution=32)

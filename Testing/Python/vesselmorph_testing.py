@@ -152,3 +152,13 @@ def section_area(poly, origin, normal):
             best = 0.5 * abs(np.dot(np.cross(loop, rolled).sum(axis=0), np.asarray(normal) / np.linalg.norm(normal)))
             best_distance = distance
     return best
+
+
+def has_array(data, association, name):
+    """Whether a fetched data set has the named point ("POINTS") or cell ("CELLS") array.
+
+    (dataset_adapter's PointData[name] never returns None, so it cannot serve as a check.)
+    """
+    obj = data.VTKObject if hasattr(data, "VTKObject") else data
+    fields = obj.GetPointData() if association == "POINTS" else obj.GetCellData()
+    return fields.GetAbstractArray(name) is not None
