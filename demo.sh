@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 ./build.sh
 export PV_PLUGIN_PATH="$PWD/build/lib/paraview-5.11/plugins/VesselMorph"
-mkdir -p demo-output
+rm -rf demo-output && mkdir -p demo-output  # no stale files from an earlier run
 VESSELMORPH_DEMO_OUTPUT="$PWD/demo-output" \
   xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --force-offscreen-rendering Examples/demo.py
 echo "Demo outputs in $PWD/demo-output:"

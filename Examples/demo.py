@@ -2,13 +2,16 @@
 
 Builds the vessel and its model, then chains the three svMorph tools: a tortuosity drag that
 bends the trunk, a saccular aneurysm on the outside of the bend (the paper's lopsided case) and
-a 60 % stenosis on one daughter; writes the surfaces, centerlines and pictures. Run by ./demo.sh (pvpython
+a 60 % stenosis on one daughter; writes the surfaces, centerlines and pictures, checks the
+result and writes a SimVascular mesh-complete folder with a TetGen volume mesh. Run by ./demo.sh (pvpython
 with the plugin on PV_PLUGIN_PATH); writes into $VESSELMORPH_DEMO_OUTPUT (default ./demo-output).
 """
 import os
 
+from paraview import servermanager
 from paraview.simple import (Aneurysm, ColorBy, CreateView, Delete, GetColorTransferFunction, IdealizedVessel,
-                             OutputPort, SaveData, SaveScreenshot, Show, Stenosis, Tortuosity, Tube, VesselModel)
+                             OutputPort, SaveData, SaveScreenshot, Show, Stenosis, Tortuosity, Tube, VesselModel,
+                             VesselQuality, VolumeMesh)
 
 out = os.environ.get("VESSELMORPH_DEMO_OUTPUT", os.path.abspath("demo-output"))
 os.makedirs(out, exist_ok=True)
@@ -57,6 +60,18 @@ stenosis = Stenosis(Input=OutputPort(aneurysm, 0), Centerlines=OutputPort(aneury
 SaveData(os.path.join(out, "morphed-surface.vtp"), proxy=OutputPort(stenosis, 0))
 SaveData(os.path.join(out, "morphed-centerlines.vtp"), proxy=OutputPort(stenosis, 1))
 picture(OutputPort(stenosis, 0), OutputPort(stenosis, 1), "morphed.png")
+
+# Simulation-ready: check the morphed surface, mesh it with TetGen, write SimVascular's mesh-complete.
+quality = VesselQuality(Input=OutputPort(stenosis, 0))
+quality.UpdatePipeline()
+report = servermanager.Fetch(quality).GetFieldData()
+print("Morphed surface: %d boundary edges, %d self-intersections, minimum angle %.1f degrees"
+      % (report.GetArray("BoundaryEdges").GetValue(0), report.GetArray("SelfIntersections").GetValue(0),
+         report.GetArray("MinimumAngle").GetValue(0)))
+mesh = VolumeMesh(Input=OutputPort(stenosis, 0), MaximumEdgeSize=0.3)
+writer = servermanager.writers.SimVascularMeshWriter(Input=OutputPort(mesh, 0),
+                                                     FileName=os.path.join(out, "mesh-complete"))
+writer.UpdatePipeline()
 
 print("Idealized bifurcation: %d surface points, %d control points; outputs in %s"
       % (vessel.GetDataInformation(0).GetNumberOfPoints(), model.GetDataInformation(2).GetNumberOfPoints(), out))

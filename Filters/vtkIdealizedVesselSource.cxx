@@ -5,8 +5,6 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCleanPolyData.h"
-#include "vtkClipPolyData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
@@ -15,7 +13,6 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -32,73 +29,10 @@ namespace
 using vesselmorph::SurfaceMesh;
 using vesselmorph::Vec3;
 
-/** The cut surface with near-coincident points merged and each opening closed by a planar fan. */
-SurfaceMesh cappedSurface(vtkPolyData* cut, const std::vector<vesselmorph::EndPlane>& ends, double merge)
-{
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputData(cut);
-  clean->ToleranceIsAbsoluteOn();
-  clean->SetAbsoluteTolerance(merge);
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertLinesToPointsOff();
-  clean->Update();
-  vtkPolyData* surface = clean->GetOutput();
-
-  SurfaceMesh mesh;
-  mesh.points.resize(surface->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    surface->GetPoint(i, mesh.points[i].data());
-  }
-  surface->GetPolys()->InitTraversal();
-  vtkNew<vtkIdList> ids;
-  while (surface->GetPolys()->GetNextCell(ids))
-  {
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
-    {
-      mesh.triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
-    }
-  }
-  mesh.faceIds.assign(mesh.triangles.size(), 1);
-  for (const auto& loop : vesselmorph::boundaryLoops(mesh.triangles))
-  {
-    Vec3 centre = Vec3::Zero();
-    for (auto id : loop)
-    {
-      centre += mesh.points[id];
-    }
-    centre /= static_cast<double>(loop.size());
-    int face = 0;
-    double nearest = 1e300;
-    for (size_t e = 0; e < ends.size(); ++e)
-    {
-      const double d = (centre - ends[e].point).norm();
-      if (d < nearest)
-      {
-        nearest = d;
-        face = static_cast<int>(e);
-      }
-    }
-    // Snap the loop onto its plane exactly so that the cap is planar.
-    for (auto id : loop)
-    {
-      mesh.points[id] -= (mesh.points[id] - ends[face].point).dot(ends[face].normal) * ends[face].normal;
-    }
-    centre -= (centre - ends[face].point).dot(ends[face].normal) * ends[face].normal;
-    const auto c = static_cast<std::int64_t>(mesh.points.size());
-    mesh.points.push_back(centre);
-    for (size_t k = 0; k < loop.size(); ++k)
-    {
-      mesh.triangles.push_back({ loop[(k + 1) % loop.size()], loop[k], c });
-      mesh.faceIds.push_back(2 + face);
-    }
-  }
-  return mesh;
-}
-
 /**
- * The bifurcation's surface: zero level set of the lumen's signed distance (flying edges),
- * cut flat at the three end planes, each opening closed by a planar fan cap.
+ * The bifurcation's surface: the zero level set (flying edges) of the lumen's signed distance
+ * intersected with the half-spaces behind the three end planes, so the ends come out flat; the
+ * triangles lying on an end plane become its cap, snapped onto the plane exactly.
  */
 SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
 {
@@ -130,7 +64,15 @@ SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
     for (vtkIdType i = begin; i < end; ++i)
     {
       grid->GetPoint(i, x);
-      distance->SetValue(i, vesselmorph::bifurcationDistance(p, Vec3(x[0], x[1], x[2])));
+      const Vec3 point(x[0], x[1], x[2]);
+      double d = vesselmorph::bifurcationDistance(p, point);
+      for (const auto& cut : ends)
+      {
+        d = std::max(d, (point - cut.point).dot(cut.normal));
+      }
+      // Values near zero put contour points onto grid nodes and make zero-area triangles: keep
+      // every node at least a fifth of a cell off the surface (moves the wall by at most h/5).
+      distance->SetValue(i, std::abs(d) < 0.2 * h ? std::copysign(0.2 * h, d) : d);
     }
   });
   grid->GetPointData()->SetScalars(distance);
@@ -142,36 +84,57 @@ SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
   contour->Update();
-  vtkSmartPointer<vtkPolyData> surface = contour->GetOutput();
-  for (const auto& end : ends)
-  {
-    vtkNew<vtkPlane> plane;
-    plane->SetOrigin(end.point.data());
-    plane->SetNormal(end.normal.data());
-    vtkNew<vtkClipPolyData> clip;
-    clip->SetInputData(surface);
-    clip->SetClipFunction(plane);
-    clip->InsideOutOn();
-    clip->Update();
-    surface = clip->GetOutput();
-  }
-  // Merging the slivers that cutting leaves next to the end planes can pinch the surface where
-  // two slivers meet: try decreasing merge distances until the capped surface is a closed manifold.
+  vtkPolyData* surface = contour->GetOutput();
+
   SurfaceMesh mesh;
-  for (double merge : { 0.1 * h, 0.02 * h, 0.0 })
+  mesh.points.resize(surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
   {
-    mesh = cappedSurface(surface, ends, merge);
-    const auto report = vesselmorph::edgeReport(mesh.triangles);
-    if (report.boundaryEdges == 0 && report.nonManifoldEdges == 0 && report.inconsistentEdges == 0)
-    {
-      break;
-    }
+    surface->GetPoint(i, mesh.points[i].data());
+  }
+  vtkNew<vtkIdList> ids;
+  surface->GetPolys()->InitTraversal();
+  while (surface->GetPolys()->GetNextCell(ids))
+  {
+    mesh.triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
   }
   if (vesselmorph::signedVolume(mesh.points, mesh.triangles) < 0)
   {
     for (auto& tri : mesh.triangles)
     {
       std::swap(tri[1], tri[2]);
+    }
+  }
+  // Caps: triangles on an end plane, facing out of it. Their points then go onto the plane.
+  mesh.faceIds.assign(mesh.triangles.size(), 1);
+  std::vector<int> capOf(mesh.points.size(), -1);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    const auto& tri = mesh.triangles[t];
+    const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+    for (size_t e = 0; e < ends.size(); ++e)
+    {
+      bool onPlane = n.normalized().dot(ends[e].normal) > 0.9;
+      for (auto id : tri)
+      {
+        onPlane = onPlane && std::abs((mesh.points[id] - ends[e].point).dot(ends[e].normal)) < 0.3 * h;
+      }
+      if (onPlane)
+      {
+        mesh.faceIds[t] = 2 + static_cast<int>(e);
+        for (auto id : tri)
+        {
+          capOf[id] = static_cast<int>(e);
+        }
+      }
+    }
+  }
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    if (capOf[i] >= 0)
+    {
+      const auto& plane = ends[capOf[i]];
+      mesh.points[i] -= (mesh.points[i] - plane.point).dot(plane.normal) * plane.normal;
     }
   }
   return mesh;

@@ -85,6 +85,14 @@ for name, props in SHAPES.items():
              "%s: wall distance matches MaximumInscribedSphereRadius (max relative error %.4f <= %.4f)"
              % (name, max(errors), limit))
 
+    # Simulation-ready triangles: the Meshing module's quality report (CGAL self-intersections).
+    from paraview.simple import VesselQuality
+    report = vt.fetch(VesselQuality(Input=OutputPort(source, 0))).FieldData
+    vt.check(int(report["SelfIntersections"][0]) == 0, "%s: no self-intersection" % name)
+    vt.check(float(report["MinimumAngle"][0]) > 3.0, "%s: minimum angle %.1f > 3 degrees" % (name, report["MinimumAngle"][0]))
+    vt.check(float(report["MaximumAspectRatio"][0]) < 10.0,
+             "%s: aspect ratio %.2f < 10" % (name, report["MaximumAspectRatio"][0]))
+
     branches = sorted(set(np.asarray(centerlines.PointData["BranchId"]).tolist()))
     vt.check(branches == ([-1, 0, 1, 2] if props["Shape"] == 2 else [0]), "%s: BranchId values %s" % (name, branches))
 
