@@ -1,11 +1,11 @@
 #include "vtkAneurysmFilter.h"
 
 #include "LumenMorphs.h"
+#include "vtkVesselMorphConversion.h"
 #include "vtkVesselMorphModel.h"
 
 #include "vtkObjectFactory.h"
 
-#include <sstream>
 
 vtkStandardNewMacro(vtkAneurysmFilter);
 
@@ -17,15 +17,7 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   p.exponent = this->Exponent;
   p.height = this->Height;
   vesselmorph::validate(p);
-  const auto where = model.Tree.closestPoint(p.center);
-  const double lumen = model.Tree.radius(where.branch, where.s);
-  if (where.distance > 3.0 * lumen)
-  {
-    std::ostringstream msg;
-    msg << "Center is " << where.distance << " from the nearest centerline point, more than three lumen radii ("
-        << lumen << "): place it on or inside the vessel";
-    throw vesselmorph::InputError(msg.str());
-  }
+  const auto where = vesselmorph::locateNearVessel(model.Tree, p.center, "Center");
   if (this->SnapToCenterline)
   {
     p.center = where.point;

@@ -1,30 +1,17 @@
 #include "vtkStenosisFilter.h"
 
 #include "LumenMorphs.h"
+#include "vtkVesselMorphConversion.h"
 #include "vtkVesselMorphModel.h"
 
 #include "vtkObjectFactory.h"
 
-#include <sstream>
 
 vtkStandardNewMacro(vtkStenosisFilter);
 
 void vtkStenosisFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result)
 {
-  const Eigen::Vector3d center(this->Center[0], this->Center[1], this->Center[2]);
-  if (!center.allFinite())
-  {
-    throw vesselmorph::InputError("Center is not finite");
-  }
-  const auto where = model.Tree.closestPoint(center);
-  const double radius = model.Tree.radius(where.branch, where.s);
-  if (where.distance > 3.0 * radius)
-  {
-    std::ostringstream msg;
-    msg << "Center is " << where.distance << " from the nearest centerline point, more than three lumen radii ("
-        << radius << "): place it on or inside the vessel";
-    throw vesselmorph::InputError(msg.str());
-  }
+  const auto where = vesselmorph::locateNearVessel(model.Tree, Eigen::Vector3d(this->Center), "Center");
   vesselmorph::StenosisParameters p;
   p.center = { where.branch, where.s };
   p.areaReduction = this->AreaReduction;

@@ -1,6 +1,7 @@
 #include "vtkVesselModelFilter.h"
 
 #include "vtkVesselMorphConversion.h"
+#include "vtkVesselMorphModel.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataSet.h"
@@ -12,6 +13,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
@@ -65,7 +67,7 @@ int vtkVesselModelFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[0], 0);
-  vtkDataSet* centerlines = vtkDataSet::GetData(inputVector[1], 0);
+  vtkPointSet* centerlines = vtkPointSet::GetData(inputVector[1], 0);
   vtkPolyData* boundSurface = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* treeOutput = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* controlOutput = vtkPolyData::GetData(outputVector, 2);
@@ -80,13 +82,13 @@ int vtkVesselModelFilter::RequestData(
   options.overlapTolerance = this->OverlapTolerance;
   try
   {
-    const vesselmorph::SurfaceMesh mesh = vesselmorph::toSurfaceMesh(surface);
     vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
     vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
-    const auto tree = vesselmorph::buildVesselTree(centerlines, radius, &mesh, options);
+    const auto model = vesselmorph::buildMorphModel(surface, centerlines, radius, options);
+    const auto& tree = model->Tree;
+    const auto& mesh = model->Mesh;
+    const auto& binding = model->Binding;
     this->UpdateProgress(0.5);
-    const auto binding = vesselmorph::SurfaceBinding::bind(tree, mesh);
-    binding.checkFit(tree);
 
     boundSurface->ShallowCopy(surface);
     const auto n = static_cast<vtkIdType>(mesh.points.size());

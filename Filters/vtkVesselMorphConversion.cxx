@@ -1,5 +1,8 @@
 #include "vtkVesselMorphConversion.h"
 
+#include "vtkVesselMorphModel.h"
+
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -7,12 +10,17 @@
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkSMPTools.h"
 
 #include "Parallel.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace vesselmorph
 {
@@ -157,5 +165,72 @@ VesselTree buildVesselTree(vtkDataSet* centerlines, vtkDataArray* radius, const 
     tree.buildControlPoints(options);
   }
   return tree;
+}
+vtkMTimeType contentTime(vtkPointSet* data)
+{
+  vtkMTimeType time = data->GetPoints() ? data->GetPoints()->GetMTime() : 0;
+  if (auto* poly = vtkPolyData::SafeDownCast(data))
+  {
+    for (vtkCellArray* cells : { poly->GetVerts(), poly->GetLines(), poly->GetPolys(), poly->GetStrips() })
+    {
+      time = std::max(time, cells ? cells->GetMTime() : 0);
+    }
+  }
+  else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    time = std::max(time, grid->GetCells() ? grid->GetCells()->GetMTime() : 0);
+  }
+  for (vtkFieldData* fields : std::initializer_list<vtkFieldData*>{ data->GetPointData(), data->GetCellData() })
+  {
+    for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+    {
+      if (vtkAbstractArray* array = fields->GetAbstractArray(a))
+      {
+        time = std::max(time, array->GetMTime());
+      }
+    }
+  }
+  return time;
+}
+
+std::unique_ptr<vtkVesselMorphModel> buildMorphModel(
+  vtkPolyData* surface, vtkPointSet* centerlines, vtkDataArray* radius, const TreeOptions& options)
+{
+  auto model = std::make_unique<vtkVesselMorphModel>();
+  model->Mesh = toSurfaceMesh(surface);
+  model->Tree = buildVesselTree(centerlines, radius, &model->Mesh, options);
+  model->Binding = SurfaceBinding::bind(model->Tree, model->Mesh);
+  model->Binding.checkFit(model->Tree);
+  model->Sections = std::make_unique<SectionIndex>(model->Tree, model->Binding, model->Mesh);
+  model->CenterlinePoints.resize(centerlines->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < centerlines->GetNumberOfPoints(); ++i)
+  {
+    centerlines->GetPoint(i, model->CenterlinePoints[i].data());
+  }
+  model->SurfaceTime = contentTime(surface);
+  model->CenterlinesTime = contentTime(centerlines);
+  model->RadiusArray = radius && radius->GetName() ? radius->GetName() : "";
+  model->ControlPointSpacing = options.controlPointSpacing;
+  static unsigned long generation = 0;
+  model->Generation = ++generation;
+  return model;
+}
+
+TreeLocation locateNearVessel(const VesselTree& tree, const Vec3& point, const char* property)
+{
+  if (!point.allFinite())
+  {
+    throw InputError(std::string(property) + " is not finite");
+  }
+  const auto where = tree.closestPoint(point);
+  const double radius = tree.radius(where.branch, where.s);
+  if (where.distance > 3.0 * radius)
+  {
+    std::ostringstream msg;
+    msg << property << " is " << where.distance << " from the nearest centerline point, more than three lumen radii ("
+        << radius << "): place it on or inside the vessel";
+    throw InputError(msg.str());
+  }
+  return where;
 }
 }

@@ -10,9 +10,15 @@
 
 #include <string>
 
+#include "vtkType.h"
+
+#include <memory>
+
 class vtkDataArray;
 class vtkDataSet;
+class vtkPointSet;
 class vtkPolyData;
+struct vtkVesselMorphModel;
 
 namespace vesselmorph
 {
@@ -41,6 +47,25 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds = nullptr)
  */
 VesselTree buildVesselTree(vtkDataSet* centerlines, vtkDataArray* radius, const SurfaceMesh* surface,
   const TreeOptions& options);
+
+/**
+ * When the content of a point set last changed: its points, cells and arrays. (The data object's
+ * own MTime also moves when the pipeline merely hands it on, which would defeat caching.)
+ */
+vtkMTimeType contentTime(vtkPointSet* data);
+
+/**
+ * The whole vessel model of a surface and its centerlines: tree, binding (checked to fit the
+ * surface: units, centerline inside), section index, with what it was built from.
+ */
+std::unique_ptr<vtkVesselMorphModel> buildMorphModel(
+  vtkPolyData* surface, vtkPointSet* centerlines, vtkDataArray* radius, const TreeOptions& options);
+
+/**
+ * The centerline place nearest to a point that a property (named in the message) gives; throws
+ * InputError when it is more than three lumen radii from the vessel.
+ */
+TreeLocation locateNearVessel(const VesselTree& tree, const Vec3& point, const char* property);
 }
 
 #endif

@@ -92,37 +92,6 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   }
 }
 
-/**
- * When the content of a point set last changed: its points, cells and arrays. (The data object's
- * own MTime also moves when the pipeline merely hands it on, which would defeat the cache.)
- */
-vtkMTimeType contentTime(vtkPointSet* data)
-{
-  vtkMTimeType time = data->GetPoints() ? data->GetPoints()->GetMTime() : 0;
-  if (auto* poly = vtkPolyData::SafeDownCast(data))
-  {
-    for (vtkCellArray* cells : { poly->GetVerts(), poly->GetLines(), poly->GetPolys(), poly->GetStrips() })
-    {
-      time = std::max(time, cells ? cells->GetMTime() : 0);
-    }
-  }
-  else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
-  {
-    time = std::max(time, grid->GetCells() ? grid->GetCells()->GetMTime() : 0);
-  }
-  for (vtkFieldData* fields : std::initializer_list<vtkFieldData*>{ data->GetPointData(), data->GetCellData() })
-  {
-    for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
-    {
-      if (vtkAbstractArray* array = fields->GetAbstractArray(a))
-      {
-        time = std::max(time, array->GetMTime());
-      }
-    }
-  }
-  return time;
-}
-
 /** Turns every 3-component point array named like a direction (normals, tangents, binormals). */
 void rotateDirectionArrays(vtkPointData* pd, const std::vector<Eigen::Matrix3d>& rotations)
 {
@@ -250,31 +219,14 @@ int vtkVesselMorphFilter::RequestData(
     vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
     vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
     const std::string radiusName = radius && radius->GetName() ? radius->GetName() : "";
-    if (!this->Model || this->Model->SurfaceTime != contentTime(surface) ||
-      this->Model->CenterlinesTime != contentTime(centerlines) || this->Model->RadiusArray != radiusName ||
+    if (!this->Model || this->Model->SurfaceTime != vesselmorph::contentTime(surface) ||
+      this->Model->CenterlinesTime != vesselmorph::contentTime(centerlines) || this->Model->RadiusArray != radiusName ||
       this->Model->ControlPointSpacing != this->ControlPointSpacing)
     {
       this->Model.reset();
-      auto model = std::make_unique<vtkVesselMorphModel>();
-      model->Mesh = vesselmorph::toSurfaceMesh(surface);
       vesselmorph::TreeOptions options;
       options.controlPointSpacing = this->ControlPointSpacing;
-      model->Tree = vesselmorph::buildVesselTree(centerlines, radius, &model->Mesh, options);
-      model->Binding = vesselmorph::SurfaceBinding::bind(model->Tree, model->Mesh);
-      model->Binding.checkFit(model->Tree);
-      model->Sections = std::make_unique<vesselmorph::SectionIndex>(model->Tree, model->Binding, model->Mesh);
-      model->CenterlinePoints.resize(centerlines->GetNumberOfPoints());
-      for (vtkIdType i = 0; i < centerlines->GetNumberOfPoints(); ++i)
-      {
-        centerlines->GetPoint(i, model->CenterlinePoints[i].data());
-      }
-      model->SurfaceTime = contentTime(surface);
-      model->CenterlinesTime = contentTime(centerlines);
-      model->RadiusArray = radiusName;
-      model->ControlPointSpacing = this->ControlPointSpacing;
-      static unsigned long generation = 0;
-      model->Generation = ++generation;
-      this->Model = std::move(model);
+      this->Model = vesselmorph::buildMorphModel(surface, centerlines, radius, options);
     }
     this->UpdateProgress(0.3);
     const vtkVesselMorphModel& model = *this->Model;
