@@ -3,6 +3,7 @@ set(classes
   vtkStenosisFilter
   vtkTortuosityFilter
   vtkVesselMorphFilter
+  vtkZeroDSimulationFilter
   vtkIdealizedVesselSource
   vtkVesselModelFilter
   vtkReparseSafeXMLDataParser
@@ -13,7 +14,7 @@ vtk_module_add_module(VesselMorph::Filters
   CLASSES ${classes}
   SOURCES vtkVesselMorphConversion.cxx
   PRIVATE_HEADERS vtkVesselMorphConversion.h vtkVesselMorphModel.h)
-vtk_module_link(VesselMorph::Filters PRIVATE VesselMorphCore)
+vtk_module_link(VesselMorph::Filters PRIVATE VesselMorphCore VesselMorphZeroD)
 
 # Debian's libexpat 2.5.0 backports reparse deferral together with the call that turns it off.
 include(CheckSymbolExists)

@@ -9,7 +9,8 @@ set(python_tests
   TestAneurysm
   TestRenderMorphs
   TestTortuosity
-  TestClientServer)
+  TestClientServer
+  TestZeroDSimulation)
 
 foreach (test IN LISTS python_tests)
   add_test(NAME "Python.${test}"

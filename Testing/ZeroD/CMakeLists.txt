@@ -5,7 +5,8 @@ add_executable(TestZeroD
   TestZeroDAnalytic.cxx
   TestZeroDOutput.cxx
   TestZeroDInput.cxx
-  TestZeroDRobustness.cxx)
+  TestZeroDRobustness.cxx
+  TestZeroDModelBuilder.cxx)
 target_link_libraries(TestZeroD PRIVATE VesselMorphZeroD GTest::gtest_main)
 target_compile_options(TestZeroD PRIVATE -Wall -Wextra)
 target_compile_definitions(TestZeroD PRIVATE

@@ -8,9 +8,11 @@ add_library(VesselMorphZeroD STATIC
   ZeroDHeartBlocks.cxx
   ZeroDSparseSystem.cxx
   ZeroDSolver.cxx
-  ZeroDCsv.cxx)
+  ZeroDCsv.cxx
+  ZeroDModelBuilder.cxx)
 target_include_directories(VesselMorphZeroD PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(VesselMorphZeroD PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# The model builder reads the vessel tree of VesselMorphCore.
+target_link_libraries(VesselMorphZeroD PUBLIC VesselMorphCore Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(VesselMorphZeroD PRIVATE -Wall -Wextra)
 
 add_executable(vesselmorph-zerod ZeroDMain.cxx)

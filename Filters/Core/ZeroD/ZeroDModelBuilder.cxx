@@ -1,0 +1,194 @@
+#include "ZeroDModelBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace vesselmorph::zerod
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/** Arc-length pieces of a branch, alternating healthy and narrowed. */
+std::vector<std::pair<double, double>> pieces(const Branch& branch, double threshold, std::vector<bool>& stenotic)
+{
+  const auto& r = branch.radius;
+  // Relative to the branch's typical (median) radius: junction bulges do not count as healthy.
+  std::vector<double> sorted = r;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double level = std::sqrt(1.0 - threshold) * sorted[sorted.size() / 2]; // area threshold, as a radius
+  std::vector<std::pair<double, double>> result;
+  stenotic.clear();
+  double start = 0.0;
+  bool narrowed = r.front() < level;
+  for (size_t i = 1; i < r.size(); ++i)
+  {
+    const bool now = r[i] < level;
+    if (now != narrowed)
+    {
+      // The crossing point between samples i-1 and i.
+      const double w = (level - r[i - 1]) / (r[i] - r[i - 1]);
+      const double s = branch.arc[i - 1] + w * (branch.arc[i] - branch.arc[i - 1]);
+      if (s > start)
+      {
+        result.push_back({ start, s });
+        stenotic.push_back(narrowed);
+      }
+      start = s;
+      narrowed = now;
+    }
+  }
+  result.push_back({ start, branch.length() });
+  stenotic.push_back(narrowed);
+  return result;
+}
+}
+
+BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
+{
+  if (!tree.hasRadius())
+  {
+    throw InputError("the centerlines carry no radius or section area: the 0D model needs the lumen size");
+  }
+  if (!(o.density > 0.0 && o.viscosity > 0.0 && o.totalResistance > 0.0 && o.lengthScale > 0.0))
+  {
+    throw InputError("density, viscosity, total resistance and length scale must be positive");
+  }
+  if (o.inflowTimes.size() != o.inflowValues.size())
+  {
+    throw InputError("the inflow waveform has " + std::to_string(o.inflowTimes.size()) + " times for " +
+      std::to_string(o.inflowValues.size()) + " flows");
+  }
+  BuiltModel built;
+  Model& model = built.model;
+  model.simulation.numberOfCardiacCycles = std::max(1, o.cardiacCycles);
+  model.simulation.timePointsPerCycle = std::max(2, o.pointsPerCycle);
+  model.simulation.steadyInitial = true;
+
+  const auto& branches = tree.branches();
+  std::vector<std::vector<int>> branchSegments(branches.size());
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    std::vector<bool> stenotic;
+    const auto spans = pieces(branches[b], o.stenosisThreshold, stenotic);
+    for (size_t k = 0; k < spans.size(); ++k)
+    {
+      const double begin = spans[k].first, end = spans[k].second;
+      const double l = (end - begin) * o.lengthScale;
+      if (l <= 0.0)
+      {
+        continue;
+      }
+      // Areas over the segment (model units converted to cm).
+      auto areaAt = [&](double s) {
+        const double r = tree.radius(static_cast<int>(b), s) * o.lengthScale;
+        return Pi * r * r;
+      };
+      // As: the smallest area in the segment; A0: the healthy area, the largest within one
+      // segment length on either side (a narrowed segment starts where the area has already fallen).
+      double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
+      const auto& arc = branches[b].arc;
+      const double reach = end - begin;
+      for (size_t i = 0; i < arc.size(); ++i)
+      {
+        if (arc[i] >= begin - reach && arc[i] <= end + reach)
+        {
+          largest = std::max(largest, areaAt(arc[i]));
+        }
+        if (arc[i] > begin && arc[i] < end)
+        {
+          smallest = std::min(smallest, areaAt(arc[i]));
+        }
+      }
+      largest = std::max({ largest, areaAt(begin), areaAt(end) });
+      smallest = std::min({ smallest, areaAt(begin), areaAt(end) });
+      const double r = std::sqrt(0.5 * (areaAt(begin) + areaAt(end)) / Pi);
+      const double R = 8.0 * o.viscosity * l / (Pi * std::pow(r, 4));
+      const double L = o.density * l / (Pi * r * r);
+      const double stiffness = o.k1 * std::exp(o.k2 * r) + o.k3;
+      const double C = 3.0 * l * Pi * r * r / (2.0 * stiffness);
+      const double S = o.stenosisKt * o.density / (2.0 * largest * largest) * std::pow(largest / smallest - 1.0, 2);
+      Segment segment;
+      segment.name = "branch" + std::to_string(b) + "_seg" + std::to_string(branchSegments[b].size());
+      segment.branch = static_cast<int>(b);
+      segment.begin = begin;
+      segment.end = end;
+      segment.stenotic = stenotic[k];
+      Vessel vessel = Vessel::bloodVessel(segment.name, R, C, L, S);
+      vessel.length = l;
+      branchSegments[b].push_back(static_cast<int>(model.vessels.size()));
+      model.vessels.push_back(vessel);
+      built.segments.push_back(segment);
+    }
+  }
+  // Segments of a branch in series; branches joined at the tree's junctions.
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    const auto& ids = branchSegments[b];
+    for (size_t k = 1; k < ids.size(); ++k)
+    {
+      model.junctions.push_back(Junction::normal("J_" + model.vessels[ids[k]].name,
+        { model.vessels[ids[k - 1]].name }, { model.vessels[ids[k]].name }));
+    }
+  }
+  for (size_t n = 0; n < tree.nodes().size(); ++n)
+  {
+    const auto& node = tree.nodes()[n];
+    if (!node.isJunction())
+    {
+      continue;
+    }
+    std::vector<std::string> inlets, outlets;
+    for (int b : node.branches)
+    {
+      if (branchSegments[b].empty())
+      {
+        continue;
+      }
+      if (branches[b].endNode == static_cast<int>(n))
+      {
+        inlets.push_back(model.vessels[branchSegments[b].back()].name);
+      }
+      else
+      {
+        outlets.push_back(model.vessels[branchSegments[b].front()].name);
+      }
+    }
+    model.junctions.push_back(Junction::normal("J_node" + std::to_string(n), inlets, outlets));
+  }
+  // Inlet and outlets.
+  built.inlet = "INFLOW";
+  const auto& first = branchSegments[0];
+  if (first.empty())
+  {
+    throw InputError("the inlet branch has zero length");
+  }
+  model.vessels[first.front()].inletBoundary = built.inlet;
+  model.boundaryConditions.push_back(o.inflowTimes.empty()
+      ? BoundaryCondition::steadyFlow(built.inlet, o.inflow)
+      : BoundaryCondition::flow(built.inlet, o.inflowTimes, o.inflowValues));
+  double murray = 0.0; // sum of r^3 over the outlets
+  std::vector<std::pair<int, double>> outletRadius;
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    if (tree.nodes()[branches[b].endNode].isEnd() && !branchSegments[b].empty())
+    {
+      const double r = tree.radius(static_cast<int>(b), branches[b].length()) * o.lengthScale;
+      outletRadius.push_back({ branchSegments[b].back(), r });
+      murray += r * r * r;
+    }
+  }
+  for (const auto& [vessel, r] : outletRadius)
+  {
+    // Parallel resistances R_i = R_total * sum(r^3) / r_i^3 add up to R_total.
+    const std::string name = "OUTLET_" + model.vessels[vessel].name;
+    model.vessels[vessel].outletBoundary = name;
+    model.boundaryConditions.push_back(
+      BoundaryCondition::resistance(name, o.totalResistance * murray / (r * r * r), o.distalPressure));
+    built.outlets.push_back(name);
+  }
+  return built;
+}
+}

@@ -1,0 +1,63 @@
+#ifndef vesselmorph_zerod_ZeroDModelBuilder_h
+#define vesselmorph_zerod_ZeroDModelBuilder_h
+
+#include "ZeroDModel.h"
+
+#include "VesselTree.h"
+
+#include <string>
+#include <vector>
+
+namespace vesselmorph::zerod
+{
+/** @brief Material and boundary settings of a model built from centerlines (cgs units). */
+struct BuilderOptions
+{
+  double density = 1.06;   ///< rho, g/cm^3
+  double viscosity = 0.04; ///< mu, dyn s/cm^2
+  /// Olufsen's wall stiffness Eh/r = k1 exp(k2 r) + k3.
+  double k1 = 0.0, k2 = -22.5267, k3 = 1.0e7;
+  double stenosisKt = 1.52; ///< Kt of the stenosis coefficient
+  /// A branch is split where its area falls below (1 - threshold) of its median area.
+  double stenosisThreshold = 0.1;
+  double lengthScale = 1.0; ///< model units to cm (0.1 for models in mm)
+  double inflow = 5.0;      ///< steady inflow, cm^3/s (used when inflowTimes is empty)
+  std::vector<double> inflowTimes, inflowValues; ///< one cardiac cycle of inflow
+  double totalResistance = 1000.0; ///< outlet resistances in parallel, split by Murray's law
+  double distalPressure = 0.0;
+  int cardiacCycles = 1;
+  int pointsPerCycle = 100;
+};
+
+/** @brief Where a 0D vessel lies on the tree. */
+struct Segment
+{
+  std::string name;
+  int branch = -1;
+  double begin = 0.0, end = 0.0; ///< arc length (model units)
+  bool stenotic = false;
+};
+
+/** @brief The model and how its vessels map onto the centerline. */
+struct BuiltModel
+{
+  Model model;
+  std::vector<Segment> segments;
+  std::string inlet;                ///< inflow boundary-condition name
+  std::vector<std::string> outlets; ///< outlet boundary-condition names, one per tree end
+};
+
+/**
+ * The lumped-parameter model of a vessel tree, as SimVascular's reduced-order pipeline builds
+ * it: a BloodVessel per segment with R = 8 mu l / (pi r^4), L = rho l / (pi r^2),
+ * C = 3 l pi r^2 / (2 Eh/r) (r from the segment's end areas) and the stenosis coefficient
+ * S = Kt rho / (2 A0^2) (A0 / As - 1)^2 (As the smallest area in the segment, A0 the healthy
+ * one: the largest within one segment length around it); branches split where the area drops
+ * below (1 - threshold) of the branch's median area, so a narrowing is a vessel
+ * of its own; normal junctions at branch points; a FLOW inlet and RESISTANCE outlets sharing
+ * the total resistance by Murray's law (R_i proportional to 1 / r_i^3). Throws InputError.
+ */
+BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& options);
+}
+
+#endif

@@ -1,0 +1,160 @@
+#include "vtkZeroDSimulationFilter.h"
+
+#include "ZeroDModelBuilder.h"
+#include "ZeroDSolver.h"
+#include "vtkVesselMorphConversion.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <string>
+
+vtkStandardNewMacro(vtkZeroDSimulationFilter);
+
+namespace
+{
+constexpr double DynPerMmHg = 1333.22;
+
+vtkDoubleArray* addColumn(vtkTable* table, const std::string& name, vtkIdType rows)
+{
+  vtkNew<vtkDoubleArray> column;
+  column->SetName(name.c_str());
+  column->SetNumberOfTuples(rows);
+  table->AddColumn(column);
+  return column;
+}
+}
+
+vtkZeroDSimulationFilter::vtkZeroDSimulationFilter()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MaximumInscribedSphereRadius");
+}
+
+int vtkZeroDSimulationFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkZeroDSimulationFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
+int vtkZeroDSimulationFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* centerlines = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 0);
+  vtkPolyData* coloured = vtkPolyData::GetData(outputVector, 1);
+  try
+  {
+    vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
+    vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
+    const auto tree = vesselmorph::VesselTree::fromCenterlines(vesselmorph::toCenterlineInput(centerlines, radius));
+    vesselmorph::zerod::BuilderOptions options;
+    options.inflow = this->Inflow;
+    options.totalResistance = this->TotalResistance;
+    options.stenosisThreshold = this->StenosisThreshold;
+    options.density = this->Density;
+    options.viscosity = this->Viscosity;
+    options.lengthScale = this->Units == MILLIMETRES ? 0.1 : 1.0;
+    const auto built = vesselmorph::zerod::buildFromTree(tree, options);
+    this->UpdateProgress(0.3);
+    const auto result = vesselmorph::zerod::solve(built.model);
+    this->UpdateProgress(0.9);
+
+    const auto rows = static_cast<vtkIdType>(result.times.size());
+    auto* time = addColumn(table, "Time", rows);
+    for (vtkIdType j = 0; j < rows; ++j)
+    {
+      time->SetValue(j, result.times[j]);
+    }
+    auto addPlace = [&](const std::string& name, int flowVariable, int pressureVariable) {
+      auto* flow = addColumn(table, "Flow " + name, rows);
+      auto* pressure = addColumn(table, "Pressure " + name, rows);
+      auto* mmHg = addColumn(table, "Pressure (mmHg) " + name, rows);
+      for (vtkIdType j = 0; j < rows; ++j)
+      {
+        flow->SetValue(j, result.y(flowVariable, j));
+        pressure->SetValue(j, result.y(pressureVariable, j));
+        mmHg->SetValue(j, result.y(pressureVariable, j) / DynPerMmHg);
+      }
+    };
+    std::vector<const vesselmorph::zerod::Result::VesselVariables*> vessels;
+    for (const auto& segment : built.segments)
+    {
+      vessels.push_back(result.findVessel(segment.name));
+    }
+    addPlace(built.inlet, vessels.front()->flowIn, vessels.front()->pressureIn);
+    for (size_t k = 0; k < built.segments.size(); ++k)
+    {
+      const auto& name = built.model.vessels[k].outletBoundary;
+      if (!name.empty())
+      {
+        addPlace(name, vessels[k]->flowOut, vessels[k]->pressureOut);
+      }
+    }
+
+    // Time means along the centerline: pressure interpolated between each vessel's ends.
+    coloured->ShallowCopy(centerlines);
+    const vtkIdType n = centerlines->GetNumberOfPoints();
+    vtkNew<vtkDoubleArray> pressure, mmHg, flow;
+    pressure->SetName("Pressure");
+    mmHg->SetName("PressureMmHg");
+    flow->SetName("Flow");
+    for (vtkDoubleArray* a : { pressure.Get(), mmHg.Get(), flow.Get() })
+    {
+      a->SetNumberOfTuples(n);
+      a->Fill(0.0);
+    }
+    auto mean = [&](int variable) { return result.y.row(variable).mean(); };
+    const auto& where = tree.inputLocations();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (size_t k = 0; k < built.segments.size(); ++k)
+      {
+        const auto& segment = built.segments[k];
+        if (segment.branch == where[i].branch && where[i].s >= segment.begin && where[i].s <= segment.end)
+        {
+          const double w = segment.end > segment.begin ? (where[i].s - segment.begin) / (segment.end - segment.begin) : 0.0;
+          const double p = (1.0 - w) * mean(vessels[k]->pressureIn) + w * mean(vessels[k]->pressureOut);
+          pressure->SetValue(i, p);
+          mmHg->SetValue(i, p / DynPerMmHg);
+          flow->SetValue(i, mean(vessels[k]->flowIn));
+          break;
+        }
+      }
+    }
+    coloured->GetPointData()->AddArray(pressure);
+    coloured->GetPointData()->AddArray(mmHg);
+    coloured->GetPointData()->AddArray(flow);
+  }
+  catch (const std::runtime_error& e) // vessel-model and 0D input errors, solver failures
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
+
+void vtkZeroDSimulationFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Inflow: " << this->Inflow << "\n";
+  os << indent << "TotalResistance: " << this->TotalResistance << "\n";
+  os << indent << "StenosisThreshold: " << this->StenosisThreshold << "\n";
+  os << indent << "Density: " << this->Density << "\n";
+  os << indent << "Viscosity: " << this->Viscosity << "\n";
+  os << indent << "Units: " << (this->Units == CENTIMETRES ? "cm" : "mm") << "\n";
+}

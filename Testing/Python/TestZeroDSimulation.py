@@ -1,0 +1,46 @@
+"""0D simulation from (morphed) centerlines: Poiseuille pressure, stenosis drop, Murray split."""
+import math
+
+import numpy as np
+
+import vesselmorph_testing as vt
+from paraview.simple import IdealizedVessel, OutputPort, Stenosis, ZeroDSimulation
+
+vt.require_plugin()
+
+vessel = IdealizedVessel(Shape=0, Radius=0.5, Length=10.0, Resolution=48)
+zerod = ZeroDSimulation(Input=OutputPort(vessel, 1), Inflow=5.0, TotalResistance=1000.0)
+table = vt.fetch(zerod, 0)
+names = [table.VTKObject.GetColumnName(i) for i in range(table.VTKObject.GetNumberOfColumns())]
+vt.check("Pressure (mmHg) INFLOW" in names and "Flow INFLOW" in names, "table columns %s" % names)
+inlet = table.VTKObject.GetColumnByName("Pressure INFLOW").GetValue(0)
+R = 8 * 0.04 * 10.0 / (math.pi * 0.5 ** 4)
+vt.check_close(inlet, (R + 1000.0) * 5.0, 1e-6 * (R + 1000.0) * 5.0, "Poiseuille: inlet pressure (R + R_out) Q")
+line = vt.fetch(zerod, 1)
+pressure = np.asarray(line.PointData["Pressure"])
+z = np.asarray(line.Points)[:, 2]
+order = np.argsort(z)
+vt.check(np.all(np.diff(pressure[order]) <= 1e-9), "pressure falls along the vessel")
+vt.check_close(pressure[order][0] - pressure[order][-1], R * 5.0, 1e-3 * R * 5.0, "Poiseuille drop along the centerline")
+
+# A stenosis made by the Stenosis tool shows up as a larger drop, growing with its severity.
+drops = []
+for p in (0, 50, 75):
+    s = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 5],
+                 AreaReduction=max(p, 1e-6), Width=0.4)
+    t = vt.fetch(ZeroDSimulation(Input=OutputPort(s, 1), Inflow=5.0, TotalResistance=1000.0), 0).VTKObject
+    outlet = [t.GetColumnName(i) for i in range(t.GetNumberOfColumns()) if t.GetColumnName(i).startswith("Pressure OUTLET")][0]
+    drops.append(t.GetColumnByName("Pressure INFLOW").GetValue(0) - t.GetColumnByName(outlet).GetValue(0))
+vt.check(drops[0] < drops[1] < drops[2], "pressure drop grows with the stenosis: %s" % np.round(drops, 1))
+# With the stenosis coefficient, the 75 % drop exceeds the Poiseuille-only estimate by the S Q^2 term.
+vt.check(drops[2] > 2.0 * drops[0], "a 75 %% stenosis more than doubles the drop (%.1f vs %.1f)" % (drops[2], drops[0]))
+
+# A symmetric Y: Murray's law sends half the flow down each daughter.
+y = IdealizedVessel(Shape=2, Radius=0.5, Length=5.0, DaughterLength=4.0)
+t = vt.fetch(ZeroDSimulation(Input=OutputPort(y, 1), Inflow=6.0), 0).VTKObject
+flows = [t.GetColumnByName(t.GetColumnName(i)).GetValue(0) for i in range(t.GetNumberOfColumns())
+         if t.GetColumnName(i).startswith("Flow OUTLET")]
+# (The junction radii are measured on the meshed surface: the two halves differ by ~1e-4.)
+vt.check(len(flows) == 2 and all(abs(f - 3.0) < 3e-3 for f in flows) and abs(sum(flows) - 6.0) < 1e-9,
+         "bifurcation: outlet flows %s" % flows)
+vt.finish()

@@ -1,0 +1,134 @@
+// The 0D model built from a vessel tree: Poiseuille resistances, stenosis terms, Murray split.
+#include "ZeroDModelBuilder.h"
+#include "ZeroDSolver.h"
+
+#include "IdealizedVessel.h"
+#include "LumenMorphs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vesselmorph;
+using namespace vesselmorph::zerod;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/** A vessel tree from the idealized centerline, with the radius narrowed by a stenosis profile. */
+VesselTree tree(VesselShape shape, double radius, double areaReduction)
+{
+  VesselParameters p;
+  p.shape = shape;
+  p.radius = radius;
+  p.length = 10.0;
+  p.daughterLength = 6.0;
+  auto c = idealizedCenterline(p);
+  StenosisParameters s;
+  s.areaReduction = areaReduction;
+  s.width = 0.8;
+  CenterlineInput input{ c.points, {}, c.radius };
+  for (size_t i = 0; i < c.points.size(); ++i)
+  {
+    if (c.branchId[i] == 0)
+    {
+      input.radius[i] *= stenosisScale(c.points[i].z() - 5.0, s);
+    }
+  }
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  return VesselTree::fromCenterlines(input);
+}
+
+/** Steady inlet pressure over the model's outlets' distal pressure. */
+double inletPressure(const BuiltModel& built)
+{
+  const Result result = solve(built.model);
+  const auto* v = result.findVessel(built.segments.front().name);
+  return result.y(v->pressureIn, static_cast<int>(result.times.size()) - 1);
+}
+}
+
+TEST(ZeroDModelBuilder, PoiseuilleTube)
+{
+  BuilderOptions options;
+  options.inflow = 5.0;
+  options.totalResistance = 1000.0;
+  const auto built = buildFromTree(tree(VesselShape::Straight, 0.5, 0.0), options);
+  ASSERT_EQ(built.model.vessels.size(), 1u);
+  const auto& values = built.model.vessels[0].parameters;
+  const double R = 8.0 * 0.04 * 10.0 / (Pi * std::pow(0.5, 4));
+  EXPECT_NEAR(values.at("R_poiseuille").values.at(0), R, 1e-9 * R);
+  EXPECT_NEAR(values.at("L").values.at(0), 1.06 * 10.0 / (Pi * 0.25), 1e-9);
+  EXPECT_NEAR(values.at("C").values.at(0), 3.0 * 10.0 * Pi * 0.25 / (2.0 * (std::exp(-22.5267 * 0.5) * 0.0 + 1e7)), 1e-15);
+  EXPECT_NEAR(values.at("stenosis_coefficient").values.at(0), 0.0, 1e-12);
+  EXPECT_NEAR(inletPressure(built), (R + 1000.0) * 5.0, 1e-6 * (R + 1000.0) * 5.0);
+}
+
+TEST(ZeroDModelBuilder, StenosisIsItsOwnVesselAndRaisesThePressureDrop)
+{
+  BuilderOptions options;
+  options.inflow = 5.0;
+  options.totalResistance = 100.0;
+  double previous = 0.0;
+  for (double p : { 0.0, 50.0, 75.0 })
+  {
+    const auto built = buildFromTree(tree(VesselShape::Straight, 0.5, p), options);
+    EXPECT_EQ(built.model.vessels.size(), p > 0.0 ? 3u : 1u) << p;
+    // Steady flow: the drop is Q * sum(R_i + S_i Q) over the vessels in series.
+    double expected = 100.0 * 5.0;
+    for (const auto& v : built.model.vessels)
+    {
+      expected += 5.0 * (v.parameters.at("R_poiseuille").values.at(0) + v.parameters.at("stenosis_coefficient").values.at(0) * 5.0);
+    }
+    const double pressure = inletPressure(built);
+    EXPECT_NEAR(pressure, expected, 1e-6 * expected) << p;
+    EXPECT_GT(pressure, previous) << p;
+    previous = pressure;
+    if (p > 0.0)
+    {
+      // The narrowed vessel carries S = Kt rho / (2 A0^2) (A0/As - 1)^2, A0 the healthy area and
+      // As about (1 - p/100) A0 (the profile's minimum lies between centerline samples).
+      const auto& middle = built.model.vessels[1].parameters;
+      const double A0 = Pi * 0.25;
+      const double S = 1.52 * 1.06 / (2 * A0 * A0) * std::pow(1.0 / (1.0 - p / 100.0) - 1.0, 2);
+      EXPECT_NEAR(middle.at("stenosis_coefficient").values.at(0), S, 0.1 * S) << p;
+    }
+  }
+}
+
+TEST(ZeroDModelBuilder, MurraySplitsTheFlowOfASymmetricBifurcation)
+{
+  BuilderOptions options;
+  options.inflow = 6.0;
+  const auto built = buildFromTree(tree(VesselShape::Bifurcation, 0.5, 0.0), options);
+  ASSERT_EQ(built.outlets.size(), 2u);
+  const Result result = solve(built.model);
+  const int last = static_cast<int>(result.times.size()) - 1;
+  double total = 0.0;
+  for (const auto& segment : built.segments)
+  {
+    if (segment.branch > 0 && segment.begin == 0.0)
+    {
+      const auto* v = result.findVessel(segment.name);
+      EXPECT_NEAR(result.y(v->flowIn, last), 3.0, 1e-6);
+      total += result.y(v->flowIn, last);
+    }
+  }
+  EXPECT_NEAR(total, 6.0, 1e-6);
+}
+
+TEST(ZeroDModelBuilder, RejectsTreesWithoutRadius)
+{
+  VesselParameters p;
+  const auto c = idealizedCenterline(p);
+  CenterlineInput input{ c.points, {}, {} };
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  EXPECT_THROW(buildFromTree(VesselTree::fromCenterlines(input), {}), vesselmorph::zerod::InputError);
+}

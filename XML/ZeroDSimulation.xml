@@ -1,0 +1,63 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ZeroDSimulation" class="vtkZeroDSimulationFilter" label="ZeroD Simulation">
+      <Documentation short_help="Lumped-parameter blood flow along the centerlines."
+                     long_help="Builds a 0D model from the (morphed) centerlines and solves it.">
+        Builds a 0D model from the centerlines as SimVascular's reduced-order pipeline does (a
+        BloodVessel per segment with Poiseuille resistance, inductance, compliance and a
+        stenosis coefficient; branches split where the area drops below the stenosis
+        threshold; normal junctions; steady inflow; resistance outlets sharing the total
+        resistance by Murray's law) and solves it with the svZeroDSolver-compatible solver.
+        Connect output port 1 of a VesselMorph tool so it re-runs after each edit. Output 0:
+        flow and pressure (dyn/cm^2 and mmHg) at the inlet and the outlets over time. Output 1:
+        the centerlines with mean Pressure, PressureMmHg and Flow per point, to colour the
+        vessel by pressure drop.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1" />
+        <Documentation>Centerlines with a radius array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="RadiusArray" command="SetInputArrayToProcess" number_of_elements="5"
+                            element_types="0 0 0 0 2" default_values="0 0 0 0 MaximumInscribedSphereRadius"
+                            label="Radius Array" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input" /></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Centerline point array holding the lumen radius.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Inflow" command="SetInflow" number_of_elements="1" default_values="5">
+        <Documentation>Steady inflow (cm^3/s).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TotalResistance" command="SetTotalResistance" number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Total outlet resistance (dyn s/cm^5), split over the outlets by Murray's law.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StenosisThreshold" command="SetStenosisThreshold" number_of_elements="1" default_values="0.1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="0.9" />
+        <Documentation>Relative area drop (below a branch's median area) that makes a separate stenosis vessel.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1.06" panel_visibility="advanced">
+        <Documentation>Blood density (g/cm^3).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Viscosity" command="SetViscosity" number_of_elements="1" default_values="0.04" panel_visibility="advanced">
+        <Documentation>Blood viscosity (dyn s/cm^2).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Units" command="SetUnits" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="cm" />
+          <Entry value="1" text="mm" />
+        </EnumerationDomain>
+        <Documentation>Units of the model's coordinates (the 0D model is in cgs).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="FlowAndPressure" index="0" />
+      <OutputPort name="Centerlines" index="1" />
+      <Hints>
+        <ShowInMenu category="VesselMorph" />
+        <View type="XYChartView" port="0" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
