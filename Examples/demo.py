@@ -11,7 +11,7 @@ import os
 from paraview import servermanager
 from paraview.simple import (Aneurysm, ColorBy, CreateView, Delete, GetColorTransferFunction, IdealizedVessel,
                              OutputPort, SaveData, SaveScreenshot, Show, Stenosis, Tortuosity, Tube, VesselModel,
-                             VesselQuality, VolumeMesh)
+                             VesselQuality, VolumeMesh, ZeroDSimulation)
 
 out = os.environ.get("VESSELMORPH_DEMO_OUTPUT", os.path.abspath("demo-output"))
 os.makedirs(out, exist_ok=True)
@@ -60,6 +60,31 @@ stenosis = Stenosis(Input=OutputPort(aneurysm, 0), Centerlines=OutputPort(aneury
 SaveData(os.path.join(out, "morphed-surface.vtp"), proxy=OutputPort(stenosis, 0))
 SaveData(os.path.join(out, "morphed-centerlines.vtp"), proxy=OutputPort(stenosis, 1))
 picture(OutputPort(stenosis, 0), OutputPort(stenosis, 1), "morphed.png")
+
+# What the edits do to blood flow: 0D models of the original and the morphed vessel, pulsatile
+# inflow (mean 30 cm^3/s), resistance outlets (total 4000 dyn s/cm^5), cgs units.
+chart = CreateView("XYChartView")
+chart.ViewSize = [1000, 600]
+chart.LeftAxisTitle = "pressure (mmHg)"
+chart.BottomAxisTitle = "time (s)"
+chart.ChartTitle = "0D pressures over the last cardiac cycle: original (thin) and morphed (thick)"
+for label, source, width in (("original", vessel, 1), ("morphed", stenosis, 3)):
+    zerod = ZeroDSimulation(Input=OutputPort(source, 1), Pulsatile=1, Inflow=30.0, TotalResistance=4000.0)
+    zerod.UpdatePipeline()
+    table = servermanager.Fetch(zerod)
+    columns = [table.GetColumnName(i) for i in range(table.GetNumberOfColumns())]
+    pressures = [c for c in columns if c.startswith("Pressure (mmHg)")]
+    shown = Show(OutputPort(zerod, 0), chart)
+    shown.UseIndexForXAxis = 0
+    shown.XArrayName = "Time"
+    shown.SeriesVisibility = pressures
+    shown.SeriesLineThickness = [v for c in pressures for v in (c, str(width))]
+    shown.SeriesLabel = [v for c in pressures for v in (c, c.replace("Pressure (mmHg) ", "") + " " + label)]
+    inlet = table.GetColumnByName("Pressure (mmHg) INFLOW")
+    mean = sum(inlet.GetValue(j) for j in range(inlet.GetNumberOfTuples())) / inlet.GetNumberOfTuples()
+    print("0D, %s vessel: mean inlet pressure %.1f mmHg" % (label, mean))
+SaveScreenshot(os.path.join(out, "0d-pressures.png"), chart, ImageResolution=[1000, 600])
+Delete(chart)
 
 # Simulation-ready: check the morphed surface, mesh it with TetGen, write SimVascular's mesh-complete.
 quality = VesselQuality(Input=OutputPort(stenosis, 0))

@@ -13,6 +13,7 @@
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
+#include <fstream>
 #include <string>
 
 vtkStandardNewMacro(vtkZeroDSimulationFilter);
@@ -37,6 +38,11 @@ vtkZeroDSimulationFilter::vtkZeroDSimulationFilter()
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MaximumInscribedSphereRadius");
+}
+
+vtkZeroDSimulationFilter::~vtkZeroDSimulationFilter()
+{
+  this->SetInflowFile(nullptr);
 }
 
 int vtkZeroDSimulationFilter::FillInputPortInformation(int, vtkInformation* info)
@@ -69,6 +75,25 @@ int vtkZeroDSimulationFilter::RequestData(
     options.density = this->Density;
     options.viscosity = this->Viscosity;
     options.lengthScale = this->Units == MILLIMETRES ? 0.1 : 1.0;
+    options.cardiacCycles = this->NumberOfCycles;
+    options.pointsPerCycle = this->PointsPerCycle;
+    if (this->InflowFile && *this->InflowFile)
+    {
+      std::ifstream file(this->InflowFile);
+      if (!file)
+      {
+        throw vesselmorph::zerod::InputError(std::string("cannot open the inflow file ") + this->InflowFile);
+      }
+      const auto waveform = vesselmorph::zerod::readFlowFile(file);
+      options.inflowTimes = waveform.times;
+      options.inflowValues = waveform.flows;
+    }
+    else if (this->Pulsatile)
+    {
+      const auto waveform = vesselmorph::zerod::physiologicalWaveform(this->Inflow, this->CardiacPeriod, 101);
+      options.inflowTimes = waveform.times;
+      options.inflowValues = waveform.flows;
+    }
     const auto built = vesselmorph::zerod::buildFromTree(tree, options);
     this->UpdateProgress(0.3);
     const auto result = vesselmorph::zerod::solve(built.model);
@@ -152,6 +177,11 @@ void vtkZeroDSimulationFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Inflow: " << this->Inflow << "\n";
+  os << indent << "InflowFile: " << (this->InflowFile ? this->InflowFile : "(none)") << "\n";
+  os << indent << "Pulsatile: " << (this->Pulsatile ? "on" : "off") << "\n";
+  os << indent << "CardiacPeriod: " << this->CardiacPeriod << "\n";
+  os << indent << "NumberOfCycles: " << this->NumberOfCycles << "\n";
+  os << indent << "PointsPerCycle: " << this->PointsPerCycle << "\n";
   os << indent << "TotalResistance: " << this->TotalResistance << "\n";
   os << indent << "StenosisThreshold: " << this->StenosisThreshold << "\n";
   os << indent << "Density: " << this->Density << "\n";

@@ -40,6 +40,29 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Inflow over a cardiac cycle: a SimVascular .flow file (time, flow per line) when InflowFile
+   * is set; otherwise, with Pulsatile on, a built-in physiological waveform of mean Inflow and
+   * period CardiacPeriod; otherwise the steady Inflow.
+   */
+  vtkSetStringMacro(InflowFile);
+  vtkGetStringMacro(InflowFile);
+  vtkSetMacro(Pulsatile, vtkTypeBool);
+  vtkGetMacro(Pulsatile, vtkTypeBool);
+  vtkBooleanMacro(Pulsatile, vtkTypeBool);
+  vtkSetMacro(CardiacPeriod, double);
+  vtkGetMacro(CardiacPeriod, double);
+  ///@}
+
+  ///@{
+  /** Cardiac cycles simulated (the last is output, default 3) and time points per cycle (default 200). */
+  vtkSetClampMacro(NumberOfCycles, int, 1, 1000);
+  vtkGetMacro(NumberOfCycles, int);
+  vtkSetClampMacro(PointsPerCycle, int, 2, 100000);
+  vtkGetMacro(PointsPerCycle, int);
+  ///@}
+
+  ///@{
   /** Total outlet resistance in dyn s/cm^5, split over the outlets by Murray's law (default 1000). */
   vtkSetMacro(TotalResistance, double);
   vtkGetMacro(TotalResistance, double);
@@ -67,13 +90,18 @@ public:
 
 protected:
   vtkZeroDSimulationFilter();
-  ~vtkZeroDSimulationFilter() override = default;
+  ~vtkZeroDSimulationFilter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Inflow = 5.0;
+  char* InflowFile = nullptr;
+  vtkTypeBool Pulsatile = false;
+  double CardiacPeriod = 1.0;
+  int NumberOfCycles = 3;
+  int PointsPerCycle = 200;
   double TotalResistance = 1000.0;
   double StenosisThreshold = 0.1;
   double Density = 1.06;

@@ -21,17 +21,8 @@
       <InputProperty name="Centerlines" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1" />
-        <Documentation>The centerlines (SimVascular or VMTK convention). Connect output port 1 of another VesselMorph tool to chain edits.</Documentation>
+        <Documentation>The centerlines (SimVascular or VMTK convention). The lumen radius is read from MaximumInscribedSphereRadius, else Radius, else measured from the surface. Connect output port 1 of another VesselMorph tool to chain edits.</Documentation>
       </InputProperty>
-      <StringVectorProperty name="RadiusArray" command="SetInputArrayToProcess" number_of_elements="5"
-                            element_types="0 0 0 0 2" default_values="0 1 0 0 MaximumInscribedSphereRadius"
-                            label="Radius Array" panel_visibility="advanced">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
-          <RequiredProperties><Property name="Centerlines" function="Input" /></RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>Centerline point array holding the lumen radius (MaximumInscribedSphereRadius or Radius when this one is missing; measured from the surface when there is none). Updated to the new lumen on the output.</Documentation>
-      </StringVectorProperty>
       <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0">
         <BoundsDomain name="range" mode="normal" default_mode="mid">
           <RequiredProperties><Property name="Centerlines" function="Input" /></RequiredProperties>

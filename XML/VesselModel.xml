@@ -19,18 +19,8 @@
       <InputProperty name="Centerlines" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1" />
         <Documentation>The centerlines: lines or polylines (vtkPolyData or vtkUnstructuredGrid).</Documentation>
       </InputProperty>
-      <StringVectorProperty name="RadiusArray" command="SetInputArrayToProcess" number_of_elements="5"
-                            element_types="0 0 0 0 2" default_values="0 1 0 0 MaximumInscribedSphereRadius"
-                            label="Radius Array">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
-          <RequiredProperties><Property name="Centerlines" function="Input" /></RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>Centerline point array holding the lumen radius. When it is missing,
-        MaximumInscribedSphereRadius or Radius is used, else the radius is measured from the surface.</Documentation>
-      </StringVectorProperty>
       <DoubleVectorProperty name="ControlPointSpacing" command="SetControlPointSpacing" number_of_elements="1" default_values="1.0">
         <DoubleRangeDomain name="range" min="0.05" max="100" />
         <Documentation>Control-point spacing in multiples of each branch's mean radius.</Documentation>

@@ -16,20 +16,33 @@
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1" />
         <Documentation>Centerlines with a radius array.</Documentation>
       </InputProperty>
-      <StringVectorProperty name="RadiusArray" command="SetInputArrayToProcess" number_of_elements="5"
-                            element_types="0 0 0 0 2" default_values="0 0 0 0 MaximumInscribedSphereRadius"
-                            label="Radius Array" panel_visibility="advanced">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
-          <RequiredProperties><Property name="Input" function="Input" /></RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>Centerline point array holding the lumen radius.</Documentation>
-      </StringVectorProperty>
       <DoubleVectorProperty name="Inflow" command="SetInflow" number_of_elements="1" default_values="5">
-        <Documentation>Steady inflow (cm^3/s).</Documentation>
+        <Documentation>Steady (or mean, with Pulsatile) inflow (cm^3/s).</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="InflowFile" command="SetInflowFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files" />
+        <Hints><FileChooser extensions="flow" file_description="SimVascular inflow" /></Hints>
+        <Documentation>A SimVascular .flow file (time and flow per line, one cardiac cycle). Empty: the built-in or steady inflow.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Pulsatile" command="SetPulsatile" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Without an inflow file: a built-in physiological waveform of mean Inflow (on) or steady Inflow (off).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CardiacPeriod" command="SetCardiacPeriod" number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0.01" />
+        <Documentation>Period (s) of the built-in waveform.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfCycles" command="SetNumberOfCycles" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Cardiac cycles simulated; the last one is output.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PointsPerCycle" command="SetPointsPerCycle" number_of_elements="1" default_values="200"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" max="100000" />
+        <Documentation>Time points per cardiac cycle.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TotalResistance" command="SetTotalResistance" number_of_elements="1" default_values="1000">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Total outlet resistance (dyn s/cm^5), split over the outlets by Murray's law.</Documentation>

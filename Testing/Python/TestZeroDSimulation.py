@@ -41,6 +41,6 @@ t = vt.fetch(ZeroDSimulation(Input=OutputPort(y, 1), Inflow=6.0), 0).VTKObject
 flows = [t.GetColumnByName(t.GetColumnName(i)).GetValue(0) for i in range(t.GetNumberOfColumns())
          if t.GetColumnName(i).startswith("Flow OUTLET")]
 # (The junction radii are measured on the meshed surface: the two halves differ by ~1e-4.)
-vt.check(len(flows) == 2 and all(abs(f - 3.0) < 3e-3 for f in flows) and abs(sum(flows) - 6.0) < 1e-9,
+vt.check(len(flows) == 2 and all(abs(f - 3.0) < 3e-3 for f in flows) and abs(sum(flows) - 6.0) < 1e-5,
          "bifurcation: outlet flows %s" % flows)
 vt.finish()

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 using namespace vesselmorph;
 using namespace vesselmorph::zerod;
@@ -131,4 +133,56 @@ TEST(ZeroDModelBuilder, RejectsTreesWithoutRadius)
     input.lines.push_back({ line[0], line[1] });
   }
   EXPECT_THROW(buildFromTree(VesselTree::fromCenterlines(input), {}), vesselmorph::zerod::InputError);
+}
+
+TEST(ZeroDModelBuilder, FlowFiles)
+{
+  std::istringstream good("# t Q\n0.0 1.5\n0.5 3.0\n\n1.0 1.5\n");
+  const auto w = readFlowFile(good);
+  ASSERT_EQ(w.times.size(), 3u);
+  EXPECT_DOUBLE_EQ(w.flows[1], 3.0);
+  std::istringstream words("0.0 1.0\n0.5 many\n");
+  try
+  {
+    readFlowFile(words);
+    FAIL() << "malformed line accepted";
+  }
+  catch (const vesselmorph::zerod::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
+  std::istringstream backwards("0.0 1.0\n0.5 2.0\n0.4 1.0\n");
+  EXPECT_THROW(readFlowFile(backwards), vesselmorph::zerod::InputError);
+  std::istringstream single("0.0 1.0\n");
+  EXPECT_THROW(readFlowFile(single), vesselmorph::zerod::InputError);
+}
+
+TEST(ZeroDModelBuilder, PhysiologicalWaveformHasTheRequestedMean)
+{
+  const auto w = physiologicalWaveform(5.0, 0.8, 101);
+  double integral = 0.0;
+  for (size_t k = 1; k < w.times.size(); ++k)
+  {
+    integral += 0.5 * (w.flows[k] + w.flows[k - 1]) * (w.times[k] - w.times[k - 1]);
+  }
+  EXPECT_NEAR(integral / 0.8, 5.0, 1e-12);
+  EXPECT_DOUBLE_EQ(w.flows.front(), w.flows.back());
+  EXPECT_GT(*std::max_element(w.flows.begin(), w.flows.end()), 2.0 * 5.0); // a systolic peak
+}
+
+TEST(ZeroDModelBuilder, PulsatileMeanPressureIsTheSteadyOne)
+{
+  // Linear tube (no stenosis term): the cycle-mean inlet pressure is (R + R_out) times the mean flow.
+  BuilderOptions options;
+  options.totalResistance = 1000.0;
+  const auto w = physiologicalWaveform(5.0, 1.0, 101);
+  options.inflowTimes = w.times;
+  options.inflowValues = w.flows;
+  options.cardiacCycles = 6;
+  options.pointsPerCycle = 400;
+  const auto built = buildFromTree(tree(VesselShape::Straight, 0.5, 0.0), options);
+  const Result result = solve(built.model);
+  const auto* v = result.findVessel(built.segments.front().name);
+  const double R = 8.0 * 0.04 * 10.0 / (Pi * std::pow(0.5, 4));
+  EXPECT_NEAR(result.y.row(v->pressureIn).mean(), (R + 1000.0) * 5.0, 0.02 * (R + 1000.0) * 5.0);
 }

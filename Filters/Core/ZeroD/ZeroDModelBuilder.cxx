@@ -46,6 +46,70 @@ std::vector<std::pair<double, double>> pieces(const Branch& branch, double thres
 }
 }
 
+Waveform readFlowFile(std::istream& in)
+{
+  Waveform w;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line))
+  {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#')
+    {
+      continue;
+    }
+    std::istringstream fields(line);
+    double t, q;
+    std::string rest;
+    if (!(fields >> t >> q) || (fields >> rest) || !std::isfinite(t) || !std::isfinite(q))
+    {
+      throw InputError("flow file line " + std::to_string(number) + ": expected two numbers, time and flow: \"" +
+        line + "\"");
+    }
+    if (!w.times.empty() && !(t > w.times.back()))
+    {
+      throw InputError("flow file line " + std::to_string(number) + ": time " + std::to_string(t) +
+        " does not increase (previous " + std::to_string(w.times.back()) + ")");
+    }
+    w.times.push_back(t);
+    w.flows.push_back(q);
+  }
+  if (w.times.size() < 2)
+  {
+    throw InputError("flow file has " + std::to_string(w.times.size()) + " rows: at least two are needed");
+  }
+  return w;
+}
+
+Waveform physiologicalWaveform(double mean, double period, int points)
+{
+  if (!(period > 0.0) || points < 3)
+  {
+    throw InputError("the inflow waveform needs a positive period and at least 3 points");
+  }
+  Waveform w;
+  double sum = 0.0;
+  for (int k = 0; k < points; ++k)
+  {
+    const double tau = static_cast<double>(k) / (points - 1);
+    const double q = k == points - 1 ? w.flows.front()
+                                     : 0.3 + 2.5 * std::exp(-std::pow((tau - 0.18) / 0.08, 2)) -
+        0.25 * std::exp(-std::pow((tau - 0.42) / 0.04, 2));
+    w.times.push_back(tau * period);
+    w.flows.push_back(q);
+    if (k > 0)
+    {
+      sum += 0.5 * (w.flows[k - 1] + q) * (w.times[k] - w.times[k - 1]);
+    }
+  }
+  for (double& q : w.flows)
+  {
+    q *= mean * period / sum;
+  }
+  return w;
+}
+
 BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
 {
   if (!tree.hasRadius())

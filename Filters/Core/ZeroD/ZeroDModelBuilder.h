@@ -5,6 +5,7 @@
 
 #include "VesselTree.h"
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,27 @@ struct BuilderOptions
   int cardiacCycles = 1;
   int pointsPerCycle = 100;
 };
+
+/**
+ * @brief One cardiac cycle of inflow: times (s, strictly increasing from 0) and flows (cm^3/s).
+ */
+struct Waveform
+{
+  std::vector<double> times, flows;
+};
+
+/**
+ * Reads a SimVascular `.flow` file: one "time flow" pair per line (blank lines and lines
+ * starting with # are skipped). Throws InputError naming the line for malformed numbers,
+ * fewer than two rows, or times that do not increase.
+ */
+Waveform readFlowFile(std::istream& in);
+
+/**
+ * A built-in physiological inflow (systolic peak, small dicrotic dip) over one period,
+ * scaled so that its mean is `mean`; the first and last flows are equal (periodic).
+ */
+Waveform physiologicalWaveform(double mean, double period, int points);
 
 /** @brief Where a 0D vessel lies on the tree. */
 struct Segment
