@@ -212,6 +212,16 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
   const auto normals = vertexNormals(mesh, 2);
+  // Outward is away from the centerline: surfaces from some tools are oriented inward.
+  double facing = 0.0;
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    if (vertices[i].cap < 0 && vertices[i].branch >= 0)
+    {
+      facing += normals[i].dot(mesh.points[i] - vertices[i].projection) > 0.0 ? 1.0 : -1.0;
+    }
+  }
+  const double outward = facing < 0.0 ? -1.0 : 1.0;
   std::vector<Vec3> points = mesh.points;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -222,7 +232,7 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
         continue;
       }
       const double w = std::pow(1.0 - d / p.radius, p.exponent);
-      points[i] += (p.height * w / wMax) * normals[i];
+      points[i] += (outward * p.height * w / wMax) * normals[i];
     }
   });
   return points;

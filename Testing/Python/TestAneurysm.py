@@ -75,4 +75,26 @@ full = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), 
 full.UpdatePipeline()
 vt.check(full.GetDataInformation().GetNumberOfPoints() == 0, "a 100 % stenosis is refused")
 
+# A real model: the VMTK aorta (open, in mm), a fusiform bulge on the abdominal aorta.
+from paraview.simple import OpenDataFile  # noqa: E402
+surface_file = vt.shared_data("models/vmtk_aorta/aorta-surface.vtp")
+real = OpenDataFile(surface_file)
+lines = OpenDataFile(vt.shared_data("models/vmtk_aorta/aorta-centerline.vtp"))
+rp = np.asarray(vt.fetch(lines).Points)
+centre = rp[60]
+real_before = np.asarray(vt.fetch(real).Points)
+bulge = Aneurysm(Input=real, Centerlines=lines, Center=list(centre), Radius=15.0, Exponent=2.0, Height=4.0)
+real_after = np.asarray(vt.fetch(bulge, 0).Points)
+moved = np.linalg.norm(real_after - real_before, axis=1)
+snapped = np.linalg.norm(np.asarray(vt.fetch(lines).Points) - centre, axis=1).min()
+distance = np.linalg.norm(real_before - centre, axis=1)
+vt.check_close(moved.max(), 4.0, 1e-4, "VMTK aorta: maximum displacement = Height (float32 points)")
+# This surface is oriented inward: the bulge must still go outward, away from the centerline.
+cl = np.asarray(vt.fetch(lines).Points)
+near = moved > 1.0
+def to_centerline(points):
+    return np.array([np.linalg.norm(cl - x, axis=1).min() for x in points])
+vt.check(np.all(to_centerline(real_after[near]) > to_centerline(real_before[near])),
+         "VMTK aorta (inward-oriented surface): the wall moves away from the centerline")
+vt.check(moved[distance >= 15.0 + snapped + 1e-9].max() == 0.0, "VMTK aorta: nothing moves beyond R")
 vt.finish()
