@@ -11,6 +11,7 @@ endif ()
 
 option(VESSELMORPH_BUILD_PLUGIN "Build the ParaView plugin (needs paraview-dev)" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(VESSELMORPH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # ParaView loads plugins as shared libraries.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 

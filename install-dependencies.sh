@@ -14,6 +14,7 @@ packages=(
   libfreetype-dev libjpeg-dev libpng-dev libtiff-dev zlib1g-dev libxml2-dev libx11-dev libxt-dev
   libgl-dev python3-dev python3-mpi4py nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   libcgal-dev libtet1.5-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
 )

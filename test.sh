@@ -4,5 +4,14 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 ./build.sh
-cd build
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 "$@"
+(cd build && xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 "$@")
+
+# The plain C++ core and 0D solver again, under AddressSanitizer and UndefinedBehaviorSanitizer
+# (clang), with short bounded libFuzzer runs of the JSON, .flow and centerline-graph readers.
+if [ ! -f build-sanitize/CMakeCache.txt ]; then
+  CC=clang CXX=clang++ cmake -S . -B build-sanitize -DVESSELMORPH_BUILD_PLUGIN=OFF -DVESSELMORPH_FUZZ=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+fi
+cmake --build build-sanitize -j "$(nproc)"
+(cd build-sanitize && ctest --output-on-failure -j 2 "$@")

@@ -117,7 +117,9 @@ public:
     DefaultTolerance = defaultTolerance(chains);
     // Merge the chain at the inlet first, then always the chain nearest to the tree built so
     // far (the longest among equals), so pieces separated by small gaps still join up.
-    const Vec3 inlet = Input.points[Input.lines.front().front()];
+    const auto& firstLine = *std::find_if(
+      Input.lines.begin(), Input.lines.end(), [](const auto& line) { return line.size() >= 2; });
+    const Vec3 inlet = Input.points[firstLine.front()];
     std::vector<double> lengths;
     for (const auto& chain : chains)
     {
@@ -463,7 +465,7 @@ private:
    */
   void bridgeGaps()
   {
-    while (true)
+    while (!Nodes.empty()) // no nodes: no segment of non-zero length, reported by the caller
     {
       const auto component = components();
       const int main = component[0];
@@ -522,9 +524,9 @@ void validate(const CenterlineInput& input)
   {
     throw InputError("centerlines have no points");
   }
-  if (input.lines.empty())
+  if (std::none_of(input.lines.begin(), input.lines.end(), [](const auto& line) { return line.size() >= 2; }))
   {
-    throw InputError("centerlines have no line or polyline cells");
+    throw InputError("centerlines have no line or polyline cells (of two or more points)");
   }
   for (size_t i = 0; i < input.points.size(); ++i)
   {
@@ -571,7 +573,15 @@ VesselTree VesselTree::fromCenterlines(const CenterlineInput& input, const TreeO
   validate(input);
   VesselTree tree;
   TreeBuilder(input, options).run(tree.Branches, tree.Nodes);
-  if (tree.Branches.empty())
+  double total = 0.0;
+  for (auto& branch : tree.Branches)
+  {
+    for (size_t i = 1; i < branch.points.size(); ++i)
+    {
+      total += (branch.points[i] - branch.points[i - 1]).norm();
+    }
+  }
+  if (tree.Branches.empty() || !(total > 0.0))
   {
     throw InputError("centerlines have no segment of non-zero length");
   }
@@ -582,7 +592,9 @@ VesselTree VesselTree::fromCenterlines(const CenterlineInput& input, const TreeO
 void VesselTree::finalize(const CenterlineInput& input, const TreeOptions& options)
 {
   // Inlet: the branch end nearest to where the first input path starts.
-  const Vec3 first = input.points[input.lines.front().front()];
+  const auto& firstLine = *std::find_if(
+    input.lines.begin(), input.lines.end(), [](const auto& line) { return line.size() >= 2; });
+  const Vec3 first = input.points[firstLine.front()];
   double bestDistance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < Nodes.size(); ++i)
   {
@@ -747,7 +759,8 @@ void VesselTree::rebuildSearch()
     {
       const double length = branch.arc[i + 1] - branch.arc[i];
       const double r = RadiusKnown ? std::min(branch.radius[i], branch.radius[i + 1]) : meanStep;
-      const int pieces = std::max(1, static_cast<int>(std::ceil(length / (0.25 * r))));
+      const double ratio = length / (0.25 * r);
+      const int pieces = std::isfinite(ratio) ? std::clamp(static_cast<int>(std::ceil(ratio)), 1, 1000) : 1;
       for (int k = 0; k < pieces; ++k)
       {
         const double t = (k + 0.5) / pieces;

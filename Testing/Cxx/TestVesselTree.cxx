@@ -242,4 +242,13 @@ TEST(VesselTree, RejectsBadInput)
   input.points[1].x() = 0.0;
   input.lines = { { 0, 5 } };
   EXPECT_THROW(VesselTree::fromCenterlines(input), InputError);
+  // Found by fuzzing: lines of one repeated point, and an empty line before a good one.
+  input.lines = { { 1, 1, 1 } };
+  EXPECT_THROW(VesselTree::fromCenterlines(input), InputError);
+  input.points = { Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0) };
+  input.lines = { { 0, 1, 2 } };
+  EXPECT_THROW(VesselTree::fromCenterlines(input), InputError); // zero length
+  input.points = { Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3(0, 0, 2) };
+  input.lines = { {}, { 0, 1, 2 } };
+  EXPECT_EQ(VesselTree::fromCenterlines(input).branches().size(), 1u);
 }
