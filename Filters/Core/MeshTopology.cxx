@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <map>
-#include <unordered_map>
 
 namespace vesselmorph
 {
@@ -43,40 +42,6 @@ EdgeReport edgeReport(const std::vector<Triangle>& triangles)
     report.inconsistentEdges += count == 2 && use.forward != 1;
   }
   return report;
-}
-
-std::vector<std::vector<std::int64_t>> boundaryLoops(const std::vector<Triangle>& triangles)
-{
-  std::unordered_map<std::int64_t, std::int64_t> next; // boundary edge a -> b as traversed
-  for (const auto& [edge, use] : edgeUses(triangles))
-  {
-    if (use.forward + use.backward == 1)
-    {
-      if (use.forward == 1)
-      {
-        next[edge.first] = edge.second;
-      }
-      else
-      {
-        next[edge.second] = edge.first;
-      }
-    }
-  }
-  std::vector<std::vector<std::int64_t>> loops;
-  while (!next.empty())
-  {
-    std::vector<std::int64_t> loop;
-    std::int64_t current = next.begin()->first;
-    while (next.count(current))
-    {
-      loop.push_back(current);
-      const std::int64_t following = next[current];
-      next.erase(current);
-      current = following;
-    }
-    loops.push_back(std::move(loop));
-  }
-  return loops;
 }
 
 double signedVolume(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& triangles)

@@ -21,12 +21,6 @@ struct EdgeReport
 
 EdgeReport edgeReport(const std::vector<Triangle>& triangles);
 
-/**
- * Closed loops of boundary edges, each ordered as its triangles traverse it (so a
- * cap closing the loop with consistent orientation uses the reverse order).
- */
-std::vector<std::vector<std::int64_t>> boundaryLoops(const std::vector<Triangle>& triangles);
-
 /** Signed volume enclosed by a closed triangle mesh (positive for outward orientation). */
 double signedVolume(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& triangles);
 }
