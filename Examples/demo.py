@@ -62,14 +62,15 @@ SaveData(os.path.join(out, "morphed-centerlines.vtp"), proxy=OutputPort(stenosis
 picture(OutputPort(stenosis, 0), OutputPort(stenosis, 1), "morphed.png")
 
 # What the edits do to blood flow: 0D models of the original and the morphed vessel, pulsatile
-# inflow (mean 30 cm^3/s), resistance outlets (total 4000 dyn s/cm^5), cgs units.
+# inflow (mean 30 cm^3/s), RCR outlets (total 4000 dyn s/cm^5, 2e-4 cm^5/dyn), cgs units.
 chart = CreateView("XYChartView")
 chart.ViewSize = [1000, 600]
 chart.LeftAxisTitle = "pressure (mmHg)"
 chart.BottomAxisTitle = "time (s)"
 chart.ChartTitle = "0D pressures over the last cardiac cycle: original (thin) and morphed (thick)"
 for label, source, width in (("original", vessel, 1), ("morphed", stenosis, 3)):
-    zerod = ZeroDSimulation(Input=OutputPort(source, 1), Pulsatile=1, Inflow=30.0, TotalResistance=4000.0)
+    zerod = ZeroDSimulation(Input=OutputPort(source, 1), Pulsatile=1, Inflow=30.0, TotalResistance=4000.0,
+                            TotalCompliance=2e-4)
     zerod.UpdatePipeline()
     table = servermanager.Fetch(zerod)
     columns = [table.GetColumnName(i) for i in range(table.GetNumberOfColumns())]

@@ -71,6 +71,7 @@ int vtkZeroDSimulationFilter::RequestData(
     vesselmorph::zerod::BuilderOptions options;
     options.inflow = this->Inflow;
     options.totalResistance = this->TotalResistance;
+    options.totalCompliance = this->TotalCompliance;
     options.stenosisThreshold = this->StenosisThreshold;
     options.density = this->Density;
     options.viscosity = this->Viscosity;
@@ -183,6 +184,7 @@ void vtkZeroDSimulationFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCycles: " << this->NumberOfCycles << "\n";
   os << indent << "PointsPerCycle: " << this->PointsPerCycle << "\n";
   os << indent << "TotalResistance: " << this->TotalResistance << "\n";
+  os << indent << "TotalCompliance: " << this->TotalCompliance << "\n";
   os << indent << "StenosisThreshold: " << this->StenosisThreshold << "\n";
   os << indent << "Density: " << this->Density << "\n";
   os << indent << "Viscosity: " << this->Viscosity << "\n";

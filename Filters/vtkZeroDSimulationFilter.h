@@ -69,6 +69,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Total outlet compliance in cm^5/dyn (default 0: resistance outlets). When positive, outlets
+   * are RCR: Rp = 0.09 R_i, Rd = 0.91 R_i, compliance shared in proportion to r_i^3.
+   */
+  vtkSetMacro(TotalCompliance, double);
+  vtkGetMacro(TotalCompliance, double);
+  ///@}
+
+  ///@{
   /** Relative area drop below the branch's median that makes a stenosis segment (default 0.1). */
   vtkSetClampMacro(StenosisThreshold, double, 0.01, 0.9);
   vtkGetMacro(StenosisThreshold, double);
@@ -103,6 +112,7 @@ protected:
   int NumberOfCycles = 3;
   int PointsPerCycle = 200;
   double TotalResistance = 1000.0;
+  double TotalCompliance = 0.0;
   double StenosisThreshold = 0.1;
   double Density = 1.06;
   double Viscosity = 0.04;

@@ -6,7 +6,7 @@
         Builds a 0D model from the centerlines as SimVascular's reduced-order pipeline does (a
         BloodVessel per segment with Poiseuille resistance, inductance, compliance and a
         stenosis coefficient; branches split where the area drops below the stenosis
-        threshold; normal junctions; steady inflow; resistance outlets sharing the total
+        threshold; normal junctions; steady inflow; resistance or RCR outlets sharing the total
         resistance by Murray's law) and solves it with the svZeroDSolver-compatible solver.
         Connect output port 1 of a VesselMorph tool so it re-runs after each edit. Output 0:
         flow and pressure (dyn/cm^2 and mmHg) at the inlet and the outlets over time. Output 1:
@@ -46,6 +46,10 @@
       <DoubleVectorProperty name="TotalResistance" command="SetTotalResistance" number_of_elements="1" default_values="1000">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Total outlet resistance (dyn s/cm^5), split over the outlets by Murray's law.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TotalCompliance" command="SetTotalCompliance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Total outlet compliance (cm^5/dyn). 0: resistance outlets; positive: RCR outlets with Rp = 0.09 R and Rd = 0.91 R of each outlet's resistance and the compliance shared by Murray's law.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="StenosisThreshold" command="SetStenosisThreshold" number_of_elements="1" default_values="0.1"
                             panel_visibility="advanced">

@@ -186,3 +186,29 @@ TEST(ZeroDModelBuilder, PulsatileMeanPressureIsTheSteadyOne)
   const double R = 8.0 * 0.04 * 10.0 / (Pi * std::pow(0.5, 4));
   EXPECT_NEAR(result.y.row(v->pressureIn).mean(), (R + 1000.0) * 5.0, 0.02 * (R + 1000.0) * 5.0);
 }
+
+TEST(ZeroDModelBuilder, RcrOutletsSmoothThePressurePulse)
+{
+  // Same mean pressure as resistance outlets, but the compliance damps the pulse.
+  BuilderOptions options;
+  options.totalResistance = 1000.0;
+  const auto w = physiologicalWaveform(5.0, 1.0, 101);
+  options.inflowTimes = w.times;
+  options.inflowValues = w.flows;
+  options.cardiacCycles = 8;
+  options.pointsPerCycle = 400;
+  auto pulse = [&](double compliance, double& mean) {
+    options.totalCompliance = compliance;
+    const auto built = buildFromTree(tree(VesselShape::Straight, 0.5, 0.0), options);
+    EXPECT_EQ(built.model.boundaryConditions.back().type, compliance > 0.0 ? "RCR" : "RESISTANCE");
+    const Result result = solve(built.model);
+    const auto row = result.y.row(result.findVessel(built.segments.front().name)->pressureIn);
+    mean = row.mean();
+    return row.maxCoeff() - row.minCoeff();
+  };
+  double steadyMean, rcrMean;
+  const double resistive = pulse(0.0, steadyMean);
+  const double compliant = pulse(1e-3, rcrMean);
+  EXPECT_LT(compliant, 0.5 * resistive);
+  EXPECT_NEAR(rcrMean, steadyMean, 0.02 * steadyMean);
+}

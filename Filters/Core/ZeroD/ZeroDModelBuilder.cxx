@@ -120,6 +120,10 @@ BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
   {
     throw InputError("density, viscosity, total resistance and length scale must be positive");
   }
+  if (!(o.totalCompliance >= 0.0))
+  {
+    throw InputError("total compliance must not be negative");
+  }
   if (o.inflowTimes.size() != o.inflowValues.size())
   {
     throw InputError("the inflow waveform has " + std::to_string(o.inflowTimes.size()) + " times for " +
@@ -249,8 +253,11 @@ BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
     // Parallel resistances R_i = R_total * sum(r^3) / r_i^3 add up to R_total.
     const std::string name = "OUTLET_" + model.vessels[vessel].name;
     model.vessels[vessel].outletBoundary = name;
-    model.boundaryConditions.push_back(
-      BoundaryCondition::resistance(name, o.totalResistance * murray / (r * r * r), o.distalPressure));
+    const double resistance = o.totalResistance * murray / (r * r * r);
+    model.boundaryConditions.push_back(o.totalCompliance > 0.0
+        ? BoundaryCondition::rcr(name, 0.09 * resistance, o.totalCompliance * r * r * r / murray,
+            0.91 * resistance, o.distalPressure)
+        : BoundaryCondition::resistance(name, resistance, o.distalPressure));
     built.outlets.push_back(name);
   }
   return built;

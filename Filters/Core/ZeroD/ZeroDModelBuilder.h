@@ -25,6 +25,9 @@ struct BuilderOptions
   double inflow = 5.0;      ///< steady inflow, cm^3/s (used when inflowTimes is empty)
   std::vector<double> inflowTimes, inflowValues; ///< one cardiac cycle of inflow
   double totalResistance = 1000.0; ///< outlet resistances in parallel, split by Murray's law
+  /// When > 0, outlets are RCR: each outlet's resistance R_i splits into Rp = 0.09 R_i and
+  /// Rd = 0.91 R_i, and the total compliance is shared in proportion to r_i^3 (Murray).
+  double totalCompliance = 0.0;
   double distalPressure = 0.0;
   int cardiacCycles = 1;
   int pointsPerCycle = 100;
@@ -76,8 +79,8 @@ struct BuiltModel
  * S = Kt rho / (2 A0^2) (A0 / As - 1)^2 (As the smallest area in the segment, A0 the healthy
  * one: the largest within one segment length around it); branches split where the area drops
  * below (1 - threshold) of the branch's median area, so a narrowing is a vessel
- * of its own; normal junctions at branch points; a FLOW inlet and RESISTANCE outlets sharing
- * the total resistance by Murray's law (R_i proportional to 1 / r_i^3). Throws InputError.
+ * of its own; normal junctions at branch points; a FLOW inlet and RESISTANCE (or RCR) outlets
+ * sharing the total resistance by Murray's law (R_i proportional to 1 / r_i^3). Throws InputError.
  */
 BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& options);
 }
