@@ -11,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
 #include <fstream>
@@ -132,39 +133,44 @@ int vtkZeroDSimulationFilter::RequestData(
       }
     }
 
-    // Time means along the centerline: pressure interpolated between each vessel's ends.
+    // Mean, minimum and maximum over the cycle along the centerline, interpolated between each
+    // vessel's ends (pressure) or taken at its inlet (flow).
     coloured->ShallowCopy(centerlines);
     const vtkIdType n = centerlines->GetNumberOfPoints();
-    vtkNew<vtkDoubleArray> pressure, mmHg, flow;
-    pressure->SetName("Pressure");
-    mmHg->SetName("PressureMmHg");
-    flow->SetName("Flow");
-    for (vtkDoubleArray* a : { pressure.Get(), mmHg.Get(), flow.Get() })
+    const char* names[] = { "Pressure", "PressureMin", "PressureMax", "PressureMmHg", "Flow", "FlowMin", "FlowMax" };
+    std::vector<vtkSmartPointer<vtkDoubleArray>> arrays;
+    for (const char* name : names)
     {
-      a->SetNumberOfTuples(n);
-      a->Fill(0.0);
+      auto array = vtkSmartPointer<vtkDoubleArray>::New();
+      array->SetName(name);
+      array->SetNumberOfTuples(n);
+      array->Fill(0.0);
+      coloured->GetPointData()->AddArray(array);
+      arrays.push_back(array);
     }
-    auto mean = [&](int variable) { return result.y.row(variable).mean(); };
     const auto& where = tree.inputLocations();
     for (vtkIdType i = 0; i < n; ++i)
     {
       for (size_t k = 0; k < built.segments.size(); ++k)
       {
         const auto& segment = built.segments[k];
-        if (segment.branch == where[i].branch && where[i].s >= segment.begin && where[i].s <= segment.end)
+        if (segment.branch != where[i].branch || where[i].s < segment.begin || where[i].s > segment.end)
         {
-          const double w = segment.end > segment.begin ? (where[i].s - segment.begin) / (segment.end - segment.begin) : 0.0;
-          const double p = (1.0 - w) * mean(vessels[k]->pressureIn) + w * mean(vessels[k]->pressureOut);
-          pressure->SetValue(i, p);
-          mmHg->SetValue(i, p / DynPerMmHg);
-          flow->SetValue(i, mean(vessels[k]->flowIn));
-          break;
+          continue;
         }
+        const double w = segment.end > segment.begin ? (where[i].s - segment.begin) / (segment.end - segment.begin) : 0.0;
+        const Eigen::VectorXd p =
+          (1.0 - w) * result.y.row(vessels[k]->pressureIn).transpose() + w * result.y.row(vessels[k]->pressureOut).transpose();
+        const Eigen::VectorXd q = result.y.row(vessels[k]->flowIn).transpose();
+        const double values[] = { p.mean(), p.minCoeff(), p.maxCoeff(), p.mean() / DynPerMmHg, q.mean(), q.minCoeff(),
+          q.maxCoeff() };
+        for (size_t a = 0; a < arrays.size(); ++a)
+        {
+          arrays[a]->SetValue(i, values[a]);
+        }
+        break;
       }
     }
-    coloured->GetPointData()->AddArray(pressure);
-    coloured->GetPointData()->AddArray(mmHg);
-    coloured->GetPointData()->AddArray(flow);
   }
   catch (const std::runtime_error& e) // vessel-model and 0D input errors, solver failures
   {

@@ -11,7 +11,8 @@
  *
  * Output port 0: a table of time with flow (cm^3/s) and pressure (dyn/cm^2 and mmHg) at the
  * inlet and every outlet. Output port 1: the input centerlines with point arrays Pressure,
- * PressureMmHg and Flow (time means along each vessel, interpolated along its length).
+ * PressureMin, PressureMax, PressureMmHg (interpolated along each vessel) and Flow, FlowMin,
+ * FlowMax (over the output cycle).
  */
 #ifndef vtkZeroDSimulationFilter_h
 #define vtkZeroDSimulationFilter_h

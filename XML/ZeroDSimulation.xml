@@ -10,8 +10,8 @@
         resistance by Murray's law) and solves it with the svZeroDSolver-compatible solver.
         Connect output port 1 of a VesselMorph tool so it re-runs after each edit. Output 0:
         flow and pressure (dyn/cm^2 and mmHg) at the inlet and the outlets over time. Output 1:
-        the centerlines with mean Pressure, PressureMmHg and Flow per point, to colour the
-        vessel by pressure drop.
+        the centerlines with Pressure (mean), PressureMin, PressureMax, PressureMmHg, Flow,
+        FlowMin and FlowMax over the cycle per point, to colour the vessel by pressure drop.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

@@ -35,6 +35,14 @@ vt.check(drops[0] < drops[1] < drops[2], "pressure drop grows with the stenosis:
 # With the stenosis coefficient, the 75 % drop exceeds the Poiseuille-only estimate by the S Q^2 term.
 vt.check(drops[2] > 2.0 * drops[0], "a 75 %% stenosis more than doubles the drop (%.1f vs %.1f)" % (drops[2], drops[0]))
 
+# Pulsatile with RCR outlets: the minimum and maximum pressures bracket the mean everywhere.
+pulsatile = vt.fetch(ZeroDSimulation(Input=OutputPort(vessel, 1), Pulsatile=1, Inflow=5.0, TotalResistance=1000.0,
+                                     TotalCompliance=1e-3), 1)
+pmin, pmean, pmax = (np.asarray(pulsatile.PointData[a]) for a in ("PressureMin", "Pressure", "PressureMax"))
+vt.check(np.all(pmin < pmean) and np.all(pmean < pmax), "pulsatile: min < mean < max pressure at every point")
+qmin, qmax = np.asarray(pulsatile.PointData["FlowMin"]), np.asarray(pulsatile.PointData["FlowMax"])
+vt.check(qmax.max() > 2 * 5.0 and qmin.min() < 5.0, "pulsatile: the flow swings around its mean of 5")
+
 # A symmetric Y: Murray's law sends half the flow down each daughter.
 y = IdealizedVessel(Shape=2, Radius=0.5, Length=5.0, DaughterLength=4.0)
 t = vt.fetch(ZeroDSimulation(Input=OutputPort(y, 1), Inflow=6.0), 0).VTKObject
