@@ -1,5 +1,6 @@
 #include "vtkZeroDSimulationFilter.h"
 
+#include "ZeroDJson.h"
 #include "ZeroDModelBuilder.h"
 #include "ZeroDSolver.h"
 #include "vtkVesselMorphConversion.h"
@@ -14,6 +15,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -44,6 +46,7 @@ vtkZeroDSimulationFilter::vtkZeroDSimulationFilter()
 vtkZeroDSimulationFilter::~vtkZeroDSimulationFilter()
 {
   this->SetInflowFile(nullptr);
+  this->SetModelFileName(nullptr);
 }
 
 int vtkZeroDSimulationFilter::FillInputPortInformation(int, vtkInformation* info)
@@ -97,6 +100,17 @@ int vtkZeroDSimulationFilter::RequestData(
       options.inflowValues = waveform.flows;
     }
     const auto built = vesselmorph::zerod::buildFromTree(tree, options);
+    if (this->ModelFileName && *this->ModelFileName)
+    {
+      // Never leave a half-written file in place of a good one.
+      const std::string target = this->ModelFileName, partial = target + ".partial";
+      vesselmorph::zerod::writeModelFile(built.model, partial);
+      if (std::rename(partial.c_str(), target.c_str()) != 0)
+      {
+        std::remove(partial.c_str());
+        throw vesselmorph::zerod::InputError("cannot write the 0D model to " + target);
+      }
+    }
     this->UpdateProgress(0.3);
     const auto result = vesselmorph::zerod::solve(built.model);
     this->UpdateProgress(0.9);
@@ -185,6 +199,7 @@ void vtkZeroDSimulationFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Inflow: " << this->Inflow << "\n";
   os << indent << "InflowFile: " << (this->InflowFile ? this->InflowFile : "(none)") << "\n";
+  os << indent << "ModelFileName: " << (this->ModelFileName ? this->ModelFileName : "(none)") << "\n";
   os << indent << "Pulsatile: " << (this->Pulsatile ? "on" : "off") << "\n";
   os << indent << "CardiacPeriod: " << this->CardiacPeriod << "\n";
   os << indent << "NumberOfCycles: " << this->NumberOfCycles << "\n";

@@ -56,6 +56,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * When set, the built model is also saved there as svZeroDSolver JSON (written to a temporary
+   * name first, then renamed), so svZeroDSolver or vesselmorph-zerod can run it.
+   */
+  vtkSetStringMacro(ModelFileName);
+  vtkGetStringMacro(ModelFileName);
+  ///@}
+
+  ///@{
   /** Cardiac cycles simulated (the last is output, default 3) and time points per cycle (default 200). */
   vtkSetClampMacro(NumberOfCycles, int, 1, 1000);
   vtkGetMacro(NumberOfCycles, int);
@@ -108,6 +117,7 @@ protected:
 
   double Inflow = 5.0;
   char* InflowFile = nullptr;
+  char* ModelFileName = nullptr;
   vtkTypeBool Pulsatile = false;
   double CardiacPeriod = 1.0;
   int NumberOfCycles = 3;

@@ -26,6 +26,12 @@
         <Hints><FileChooser extensions="flow" file_description="SimVascular inflow" /></Hints>
         <Documentation>A SimVascular .flow file (time and flow per line, one cardiac cycle). Empty: the built-in or steady inflow.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="ModelFileName" command="SetModelFileName" number_of_elements="1" default_values=""
+                            panel_visibility="advanced">
+        <FileListDomain name="files" />
+        <Hints><FileChooser extensions="json" file_description="svZeroDSolver model" /><AcceptAnyFile /></Hints>
+        <Documentation>When set, the built 0D model is also saved there as svZeroDSolver JSON.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Pulsatile" command="SetPulsatile" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Without an inflow file: a built-in physiological waveform of mean Inflow (on) or steady Inflow (off).</Documentation>

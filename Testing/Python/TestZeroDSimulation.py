@@ -43,6 +43,28 @@ vt.check(np.all(pmin < pmean) and np.all(pmean < pmax), "pulsatile: min < mean <
 qmin, qmax = np.asarray(pulsatile.PointData["FlowMin"]), np.asarray(pulsatile.PointData["FlowMax"])
 vt.check(qmax.max() > 2 * 5.0 and qmin.min() < 5.0, "pulsatile: the flow swings around its mean of 5")
 
+# The built model saved as svZeroDSolver JSON runs in the command-line solver to the same pressure.
+import json  # noqa: E402
+import os  # noqa: E402
+import subprocess  # noqa: E402
+saved = os.path.join(vt.output_dir(), "tube-0d.json")
+if os.path.exists(saved):
+    os.remove(saved)
+vt.fetch(ZeroDSimulation(Input=OutputPort(vessel, 1), Inflow=5.0, TotalResistance=1000.0, ModelFileName=saved), 0)
+with open(saved) as f:
+    model = json.load(f)
+vt.check(len(model["vessels"]) == 1 and model["vessels"][0]["zero_d_element_type"] == "BloodVessel",
+         "saved JSON has the vessel")
+solver = os.environ.get("VESSELMORPH_ZEROD", "")
+if solver:
+    csv = os.path.join(vt.output_dir(), "tube-0d.csv")
+    subprocess.run([solver, saved, csv], check=True)
+    with open(csv) as f:
+        header = f.readline().strip().split(",")
+        row = f.readline().strip().split(",")
+    vt.check_close(float(row[header.index("pressure_in")]), (R + 1000.0) * 5.0, 1e-6 * (R + 1000.0) * 5.0,
+                   "vesselmorph-zerod on the saved model: inlet pressure")
+
 # A symmetric Y: Murray's law sends half the flow down each daughter.
 y = IdealizedVessel(Shape=2, Radius=0.5, Length=5.0, DaughterLength=4.0)
 t = vt.fetch(ZeroDSimulation(Input=OutputPort(y, 1), Inflow=6.0), 0).VTKObject
