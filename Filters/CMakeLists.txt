@@ -3,6 +3,7 @@ set(classes
   vtkStenosisFilter
   vtkTortuosityFilter
   vtkVesselMorphFilter
+  vtkZeroDModelReader
   vtkZeroDSimulationFilter
   vtkIdealizedVesselSource
   vtkVesselModelFilter

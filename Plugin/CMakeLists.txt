@@ -11,6 +11,7 @@ paraview_add_plugin(VesselMorph
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Aneurysm.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Tortuosity.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ZeroDSimulation.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ZeroDModelReader.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VesselQuality.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VolumeMesh.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SimVascularMeshWriter.xml")

@@ -65,6 +65,19 @@ if solver:
     vt.check_close(float(row[header.index("pressure_in")]), (R + 1000.0) * 5.0, 1e-6 * (R + 1000.0) * 5.0,
                    "vesselmorph-zerod on the saved model: inlet pressure")
 
+# ... and opens in ParaView through the plugin's reader, solved again.
+from paraview.simple import OpenDataFile  # noqa: E402
+reread = vt.fetch(OpenDataFile(saved)).VTKObject
+vt.check_close(reread.GetColumnByName("pressure_in branch0_seg0").GetValue(0), (R + 1000.0) * 5.0,
+               1e-6 * (R + 1000.0) * 5.0, "ZeroDModelReader: the saved model solves to the same inlet pressure")
+broken = os.path.join(vt.output_dir(), "broken-0d.json")
+with open(broken, "w") as f:
+    f.write('{"vessels": [')
+from paraview.simple import ZeroDModelReader  # noqa: E402
+bad = ZeroDModelReader(FileName=broken)
+bad.UpdatePipeline()
+vt.check(bad.GetDataInformation().GetNumberOfRows() == 0, "a malformed JSON file fails the request")
+
 # A symmetric Y: Murray's law sends half the flow down each daughter.
 y = IdealizedVessel(Shape=2, Radius=0.5, Length=5.0, DaughterLength=4.0)
 t = vt.fetch(ZeroDSimulation(Input=OutputPort(y, 1), Inflow=6.0), 0).VTKObject
