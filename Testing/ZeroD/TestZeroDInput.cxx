@@ -54,14 +54,18 @@ TEST(ZeroDInput, ValidInputSolves)
 
 TEST(ZeroDInput, MalformedJson)
 {
-  try
+  // The second is a number too large for a double: found by fuzzing (it escaped as json::out_of_range).
+  for (const char* text : { "{\"simulation_parameters\": {", "{\"vessels\": [1e99999]}" })
   {
-    parseModelText("{\"simulation_parameters\": {");
-    FAIL() << "no exception";
-  }
-  catch (const InputError& error)
-  {
-    EXPECT_MESSAGE_CONTAINS(std::string(error.what()), "Malformed JSON");
+    try
+    {
+      parseModelText(text);
+      FAIL() << "no exception for " << text;
+    }
+    catch (const InputError& error)
+    {
+      EXPECT_MESSAGE_CONTAINS(std::string(error.what()), "Malformed JSON");
+    }
   }
 }
 

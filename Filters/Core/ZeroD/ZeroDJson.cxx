@@ -593,7 +593,7 @@ Model parseModelText(const std::string& text)
   {
     input = json::parse(text);
   }
-  catch (const json::parse_error& error)
+  catch (const json::exception& error) // syntax errors, and numbers out of range (found by fuzzing)
   {
     throw InputError(std::string("Malformed JSON: ") + error.what());
   }
