@@ -23,6 +23,12 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
     p.center = where.point;
   }
   result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, p);
+  for (const auto& control : model.Tree.controlPoints())
+  {
+    // The control point's cross-section reaches into the sphere of influence.
+    const bool reached = (control.position - p.center).norm() <= p.radius + control.radius;
+    result.ControlPointRoles.push_back(reached ? vtkVesselMorphResult::IN_REGION : vtkVesselMorphResult::FREE);
+  }
 }
 
 std::string vtkAneurysmFilter::FoldingAdvice() const

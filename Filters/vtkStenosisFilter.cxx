@@ -18,6 +18,12 @@ void vtkStenosisFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   p.width = this->Width;
   p.profile = static_cast<vesselmorph::StenosisProfile>(this->Profile);
   result.Points = vesselmorph::applyStenosis(model.Tree, model.Binding, model.Mesh, p);
+  const vesselmorph::TreeDistance distance(model.Tree, p.center);
+  for (const auto& control : model.Tree.controlPoints())
+  {
+    const bool inBand = distance({ control.branch, control.s }) <= 2.0 * p.width;
+    result.ControlPointRoles.push_back(inBand ? vtkVesselMorphResult::IN_REGION : vtkVesselMorphResult::FREE);
+  }
 }
 
 std::string vtkStenosisFilter::FoldingAdvice() const

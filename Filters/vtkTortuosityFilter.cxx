@@ -101,6 +101,13 @@ void vtkTortuosityFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVess
   drag.particles.stiffness = this->Stiffness;
   drag.particles.damping = this->Damping;
   const auto bones = vesselmorph::simulateDrag(tree, pinned, drag);
+  for (size_t i = 0; i < bones.size(); ++i)
+  {
+    result.ControlPoints.push_back(bones[i].position);
+    result.ControlPointRoles.push_back(static_cast<int>(i) == drag.handle ? vtkVesselMorphResult::HANDLE
+        : pinned[i]                                                   ? vtkVesselMorphResult::PINNED
+                                                                      : vtkVesselMorphResult::FREE);
+  }
 
   if (!this->Weights || this->Weights->Generation != model.Generation ||
     this->Weights->BonesPerVertex != this->BonesPerVertex || this->Weights->Exponent != this->SkinningExponent)

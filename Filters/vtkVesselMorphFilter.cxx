@@ -13,6 +13,7 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -21,9 +22,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <algorithm>
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <queue>
 
 namespace
 {
@@ -137,13 +140,50 @@ vtkSmartPointer<vtkDataArray> scalarArray(vtkDataArray* like, const char* name, 
   }
   return array;
 }
+
+/** For every control point the neighbour one step nearer the first end (the inlet), -1 at the root. */
+std::vector<int> upstreamNeighbours(const std::vector<vesselmorph::ControlPoint>& controls)
+{
+  std::vector<int> parent(controls.size(), -2);
+  auto root = std::find_if(controls.begin(), controls.end(), [](const auto& c) { return c.endpoint; });
+  std::queue<int> todo;
+  for (size_t start = 0; start < controls.size(); ++start)
+  {
+    // Start at the inlet; a disconnected rest (not expected) gets its own root.
+    const int first = start == 0 && root != controls.end() ? static_cast<int>(root - controls.begin()) : static_cast<int>(start);
+    if (parent[first] != -2)
+    {
+      continue;
+    }
+    parent[first] = -1;
+    todo.push(first);
+    while (!todo.empty())
+    {
+      const int i = todo.front();
+      todo.pop();
+      for (int j : controls[i].neighbours)
+      {
+        if (parent[j] == -2)
+        {
+          parent[j] = i;
+          todo.push(j);
+        }
+      }
+    }
+  }
+  return parent;
+}
+
+/** The colour of each control-point role in the GUI: white free, red pinned, green handle, orange region. */
+const unsigned char RoleColours[4][3] = { { 235, 235, 235 }, { 220, 40, 40 }, { 40, 200, 60 }, { 255, 150, 20 } };
 }
 
 vtkVesselMorphFilter::vtkVesselMorphFilter()
 {
   vesselmorph::useVtkSMPTools();
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+  this->ControlPointInformation->SetNumberOfComponents(8);
   this->SetInputArrayToProcess(
     0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MaximumInscribedSphereRadius");
 }
@@ -155,6 +195,11 @@ vtkDataSet* vtkVesselMorphFilter::GetCenterlinesOutput()
   return vtkDataSet::SafeDownCast(this->GetOutputDataObject(1));
 }
 
+vtkPolyData* vtkVesselMorphFilter::GetControlPointsOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
+}
+
 int vtkVesselMorphFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkPointSet");
@@ -163,7 +208,7 @@ int vtkVesselMorphFilter::FillInputPortInformation(int port, vtkInformation* inf
 
 int vtkVesselMorphFilter::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkPointSet");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkPointSet" : "vtkPolyData");
   return 1;
 }
 
@@ -180,11 +225,14 @@ vtkTypeBool vtkVesselMorphFilter::ProcessRequest(
 int vtkVesselMorphFilter::RequestDataObject(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* surfaceInfo = outputVector->GetInformationObject(0);
-  if (!vtkPolyData::SafeDownCast(surfaceInfo->Get(vtkDataObject::DATA_OBJECT())))
+  for (int port : { 0, 2 })
   {
-    vtkNew<vtkPolyData> surface;
-    surfaceInfo->Set(vtkDataObject::DATA_OBJECT(), surface);
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    if (!vtkPolyData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT())))
+    {
+      vtkNew<vtkPolyData> polyData;
+      info->Set(vtkDataObject::DATA_OBJECT(), polyData);
+    }
   }
   vtkDataObject* centerlines = vtkDataObject::GetData(inputVector[1], 0);
   vtkInformation* centerlinesInfo = outputVector->GetInformationObject(1);
@@ -209,6 +257,8 @@ int vtkVesselMorphFilter::RequestData(
   vtkPointSet* centerlines = vtkPointSet::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPointSet* centerlinesOutput = vtkPointSet::GetData(outputVector, 1);
+  vtkPolyData* controlPointsOutput = vtkPolyData::GetData(outputVector, 2);
+  this->ControlPointInformation->SetNumberOfTuples(0);
   if (!surface || !centerlines)
   {
     vtkErrorMacro("Both inputs are required: the surface (Input) and its centerlines (Centerlines).");
@@ -289,15 +339,75 @@ int vtkVesselMorphFilter::RequestData(
     });
     centerlinesOutput->GetPointData()->AddArray(newRadius);
     centerlinesOutput->GetPointData()->AddArray(newArea);
+    this->FillControlPoints(model, result, controlPointsOutput);
   }
   catch (const vesselmorph::InputError& e)
   {
     vtkErrorMacro(<< e.what());
     output->Initialize();
     centerlinesOutput->Initialize();
+    controlPointsOutput->Initialize();
+    this->ControlPointInformation->SetNumberOfTuples(0);
     return 0;
   }
   return 1;
+}
+
+void vtkVesselMorphFilter::FillControlPoints(
+  const vtkVesselMorphModel& model, const vtkVesselMorphResult& result, vtkPolyData* output)
+{
+  const auto& controls = model.Tree.controlPoints();
+  const vtkIdType n = static_cast<vtkIdType>(controls.size());
+  const std::vector<int> parent = upstreamNeighbours(controls);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(VTK_DOUBLE);
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("ControlPointId");
+  ids->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedCharArray> roles;
+  roles->SetName("Role");
+  roles->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("RoleColor");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> rest;
+  rest->SetName("RestPosition");
+  rest->SetNumberOfComponents(3);
+  rest->SetNumberOfTuples(n);
+  vtkDoubleArray* info = this->ControlPointInformation;
+  info->SetNumberOfTuples(n);
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkCellArray> lines;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto& restPosition = controls[i].position;
+    const auto& position = result.ControlPoints.empty() ? restPosition : result.ControlPoints[i];
+    const unsigned char role = result.ControlPointRoles.empty() ? vtkVesselMorphResult::FREE : result.ControlPointRoles[i];
+    points->SetPoint(i, position.data());
+    ids->SetValue(i, static_cast<int>(i));
+    roles->SetValue(i, role);
+    colours->SetTypedTuple(i, RoleColours[role]);
+    rest->SetTuple(i, restPosition.data());
+    const double tuple[8] = { restPosition.x(), restPosition.y(), restPosition.z(), position.x(), position.y(),
+      position.z(), static_cast<double>(role), static_cast<double>(parent[i]) };
+    info->SetTuple(i, tuple);
+    verts->InsertNextCell(1, &i);
+    if (parent[i] >= 0)
+    {
+      const vtkIdType segment[2] = { parent[i], i };
+      lines->InsertNextCell(2, segment);
+    }
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(ids);
+  output->GetPointData()->AddArray(rest);
+  output->GetPointData()->AddArray(colours);
+  output->GetPointData()->SetScalars(roles);
+  info->Modified();
 }
 
 void vtkVesselMorphFilter::PrintSelf(ostream& os, vtkIndent indent)
@@ -305,4 +415,6 @@ void vtkVesselMorphFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ControlPointSpacing: " << this->ControlPointSpacing << "\n";
   os << indent << "Model: " << (this->Model ? "built" : "none") << "\n";
+  os << indent << "ControlPointInformation: " << this->ControlPointInformation->GetNumberOfTuples()
+     << " control points\n";
 }

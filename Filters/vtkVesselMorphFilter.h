@@ -12,6 +12,9 @@
  * connectivity and arrays; point and cell "Normals" are recomputed. Output port 1: the input
  * centerlines with every array, the radius array and CenterlineSectionArea (added when
  * missing) updated to the new lumen. Outputs of one tool connect to the inputs of the next.
+ * Output port 2: the tool's control points where it leaves them (vertices, and lines along
+ * the tree), with ControlPointId, RestPosition, Role (free, pinned, handle, in the region of
+ * influence; the active scalars) and RoleColor, for the GUI to show and pick.
  *
  * The vessel tree and surface binding are built once per input and reused while only the
  * tool's parameters change. Subclasses compute the new surface points.
@@ -19,6 +22,8 @@
 #ifndef vtkVesselMorphFilter_h
 #define vtkVesselMorphFilter_h
 
+#include "vtkDoubleArray.h" // for vtkNew<vtkDoubleArray>
+#include "vtkNew.h"         // for vtkNew
 #include "vtkPolyDataAlgorithm.h"
 
 #include "VesselMorphFiltersModule.h" // for export macro
@@ -30,6 +35,7 @@ struct vtkVesselMorphModel;
 struct vtkVesselMorphResult;
 
 class vtkDataSet;
+class vtkPolyData;
 
 class VESSELMORPHFILTERS_EXPORT vtkVesselMorphFilter : public vtkPolyDataAlgorithm
 {
@@ -42,6 +48,16 @@ public:
 
   /** The morphed centerlines (output port 1): vtkPolyData or vtkUnstructuredGrid like the input. */
   vtkDataSet* GetCenterlinesOutput();
+
+  /** The control points (output port 2). */
+  vtkPolyData* GetControlPointsOutput();
+
+  /**
+   * The control points of the last update for the GUI, one tuple each: rest position (3),
+   * current position (3), role, and the id of the neighbour towards the inlet (-1 at the root).
+   * Empty before the first update and after a failed one.
+   */
+  vtkDoubleArray* GetControlPointInformation() { return this->ControlPointInformation; }
 
   ///@{
   /** Control-point spacing in multiples of the branch's mean radius (default 1). */
@@ -70,7 +86,10 @@ private:
   vtkVesselMorphFilter(const vtkVesselMorphFilter&) = delete;
   void operator=(const vtkVesselMorphFilter&) = delete;
 
+  void FillControlPoints(const vtkVesselMorphModel& model, const vtkVesselMorphResult& result, vtkPolyData* output);
+
   std::unique_ptr<vtkVesselMorphModel> Model;
+  vtkNew<vtkDoubleArray> ControlPointInformation;
 };
 
 #endif

@@ -38,9 +38,22 @@ struct vtkVesselMorphModel
  */
 struct vtkVesselMorphResult
 {
+  /** What a control point is to the tool, shown by the GUI widget in its own colour. */
+  enum ControlPointRole : unsigned char
+  {
+    FREE = 0,
+    PINNED = 1,
+    HANDLE = 2,
+    IN_REGION = 3 // inside the tool's region of influence
+  };
+
   std::vector<vesselmorph::Vec3> Points;
   std::vector<vesselmorph::Vec3> CenterlinePoints;
   std::vector<Eigen::Matrix3d> CenterlineRotations;
+  /** Where the control points end (empty: where they were). */
+  std::vector<vesselmorph::Vec3> ControlPoints;
+  /** One role per control point (empty: all FREE). */
+  std::vector<unsigned char> ControlPointRoles;
 };
 
 #endif

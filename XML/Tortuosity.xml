@@ -104,8 +104,13 @@
       <PropertyGroup label="Drag Target" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="TargetPosition" />
       </PropertyGroup>
+      <DoubleVectorProperty name="ControlPointInformation" command="GetControlPointInformation"
+                            information_only="1" si_class="vtkSIDataArrayProperty">
+        <Documentation>The control points of the last update (rest and current position, role, upstream neighbour), for the 3D widget.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Surface" index="0" />
       <OutputPort name="Centerlines" index="1" />
+      <OutputPort name="ControlPoints" index="2" />
       <Hints>
         <ShowInMenu category="VesselMorph" />
         <Visibility replace_input="1" />
