@@ -203,6 +203,11 @@ vtkPolyData* vtkVesselMorphFilter::GetControlPointsOutput()
 int vtkVesselMorphFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkPointSet");
+  if (port == 1)
+  {
+    // Checked in RequestData, with a message saying what to connect.
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
@@ -261,7 +266,8 @@ int vtkVesselMorphFilter::RequestData(
   this->ControlPointInformation->SetNumberOfTuples(0);
   if (!surface || !centerlines)
   {
-    vtkErrorMacro("Both inputs are required: the surface (Input) and its centerlines (Centerlines).");
+    vtkErrorMacro("Both inputs are required: the surface (Input) and its centerlines (Centerlines; in "
+                  "ParaView, Edit > Change Input).");
     return 0;
   }
   try

@@ -1,8 +1,38 @@
+# GUI parts: the centerline handle widget, the toolbar and the input auto-connection.
+set(gui_interfaces)
+set(gui_sources)
+paraview_plugin_add_property_widget(
+  KIND GROUP_WIDGET
+  TYPE "vesselmorph_centerline_point"
+  CLASS_NAME pqCenterlinePointPropertyWidget
+  INTERFACES widget_interfaces
+  SOURCES widget_sources)
+paraview_plugin_add_toolbar(
+  CLASS_NAME pqVesselMorphToolBar
+  INTERFACES toolbar_interfaces
+  SOURCES toolbar_sources)
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqVesselMorphCenterlinesBehavior
+  INTERFACES behavior_interfaces
+  SOURCES behavior_sources)
+set(widgets_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Widgets")
+list(APPEND gui_interfaces ${widget_interfaces} ${toolbar_interfaces} ${behavior_interfaces})
+list(APPEND gui_sources ${widget_sources} ${toolbar_sources} ${behavior_sources}
+  "${widgets_dir}/pqCenterlinePointPropertyWidget.cxx"
+  "${widgets_dir}/pqCenterlinePointPropertyWidget.h"
+  "${widgets_dir}/pqVesselMorphToolBar.cxx"
+  "${widgets_dir}/pqVesselMorphToolBar.h"
+  "${widgets_dir}/pqVesselMorphCenterlinesBehavior.cxx"
+  "${widgets_dir}/pqVesselMorphCenterlinesBehavior.h")
+
 paraview_add_plugin(VesselMorph
   VERSION "${PROJECT_VERSION}"
   MODULES VesselMorph::Filters VesselMorph::Meshing
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Meshing/vtk.module"
+  UI_INTERFACES ${gui_interfaces}
+  UI_RESOURCES "${widgets_dir}/VesselMorph.qrc"
+  SOURCES ${gui_sources}
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ReparseSafeXMLReaders.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/IdealizedVessel.xml"
@@ -15,3 +45,6 @@ paraview_add_plugin(VesselMorph
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VesselQuality.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VolumeMesh.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SimVascularMeshWriter.xml")
+target_link_libraries(VesselMorph PRIVATE ParaView::pqApplicationComponents ParaView::RemotingViews)
+target_include_directories(VesselMorph PRIVATE "${widgets_dir}")
+set_target_properties(VesselMorph PROPERTIES AUTOMOC ON AUTORCC ON)

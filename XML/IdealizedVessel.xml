@@ -63,7 +63,7 @@
         <Documentation>Points around the circumference; sets the mesh size everywhere.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/IdealizedVessel.svg" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -22,6 +22,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
         <Documentation>The centerlines (SimVascular or VMTK convention). The lumen radius is read from MaximumInscribedSphereRadius, else Radius, else measured from the surface. Connect output port 1 of another VesselMorph tool to chain edits.</Documentation>
+      <Hints><Optional /><VesselMorphPort name="Centerlines" /></Hints>
       </InputProperty>
       <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0">
         <BoundsDomain name="range" mode="normal" default_mode="mid">
@@ -50,18 +51,24 @@
         <DoubleRangeDomain name="range" min="0.05" max="100" />
         <Documentation>Control-point spacing of the vessel model, in multiples of the branch's mean radius.</Documentation>
       </DoubleVectorProperty>
-      <PropertyGroup label="Stenosis Centre" panel_widget="InteractiveHandle">
-        <Property function="WorldPosition" name="Center" />
-      </PropertyGroup>
       <DoubleVectorProperty name="ControlPointInformation" command="GetControlPointInformation"
                             information_only="1" si_class="vtkSIDataArrayProperty">
         <Documentation>The control points of the last update (rest and current position, role, upstream neighbour), for the 3D widget.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Stenosis Centre" panel_widget="vesselmorph_centerline_point">
+        <Property function="WorldPosition" name="Center" />
+        <Property function="ControlPoints" name="ControlPointInformation" />
+      </PropertyGroup>
+      <PropertyGroup label="Narrowing">
+        <Property name="AreaReduction" />
+        <Property name="Width" />
+        <Property name="Profile" />
+      </PropertyGroup>
       <OutputPort name="Surface" index="0" />
       <OutputPort name="Centerlines" index="1" />
       <OutputPort name="ControlPoints" index="2" />
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/Stenosis.svg" />
         <Visibility replace_input="1" />
       </Hints>
     </SourceProxy>

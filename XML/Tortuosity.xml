@@ -26,6 +26,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
         <Documentation>The centerlines (SimVascular or VMTK convention). The lumen radius is read from MaximumInscribedSphereRadius, else Radius, else measured from the surface. Connect output port 1 of another VesselMorph tool to chain edits.</Documentation>
+      <Hints><Optional /><VesselMorphPort name="Centerlines" /></Hints>
       </InputProperty>
       <DoubleVectorProperty name="HandlePosition" command="SetHandlePosition" number_of_elements="3" default_values="0 0 0">
         <BoundsDomain name="range" mode="normal" default_mode="mid">
@@ -101,18 +102,38 @@
         <DoubleRangeDomain name="range" min="0.05" max="100" />
         <Documentation>Control-point spacing in multiples of the branch's mean radius.</Documentation>
       </DoubleVectorProperty>
-      <PropertyGroup label="Drag Target" panel_widget="InteractiveHandle">
-        <Property function="WorldPosition" name="TargetPosition" />
-      </PropertyGroup>
       <DoubleVectorProperty name="ControlPointInformation" command="GetControlPointInformation"
                             information_only="1" si_class="vtkSIDataArrayProperty">
         <Documentation>The control points of the last update (rest and current position, role, upstream neighbour), for the 3D widget.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Drag" panel_widget="vesselmorph_centerline_point">
+        <Property function="WorldPosition" name="TargetPosition" />
+        <Property function="GrabPosition" name="HandlePosition" />
+        <Property function="DragPath" name="DragPath" />
+        <Property function="PinnedPointIds" name="PinnedPointIds" />
+        <Property function="ControlPoints" name="ControlPointInformation" />
+      </PropertyGroup>
+      <PropertyGroup label="Pinning">
+        <Property name="PinJunctions" />
+        <Property name="PinEndpoints" />
+      </PropertyGroup>
+      <PropertyGroup label="Oriented Particles">
+        <Property name="NumberOfSteps" />
+        <Property name="Stiffness" />
+        <Property name="Iterations" />
+        <Property name="Damping" />
+        <Property name="RelaxationSteps" />
+      </PropertyGroup>
+      <PropertyGroup label="Skinning">
+        <Property name="SkinningMethod" />
+        <Property name="BonesPerVertex" />
+        <Property name="SkinningExponent" />
+      </PropertyGroup>
       <OutputPort name="Surface" index="0" />
       <OutputPort name="Centerlines" index="1" />
       <OutputPort name="ControlPoints" index="2" />
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/Tortuosity.svg" />
         <Visibility replace_input="1" />
       </Hints>
     </SourceProxy>

@@ -20,6 +20,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
         <Documentation>The centerlines: lines or polylines (vtkPolyData or vtkUnstructuredGrid).</Documentation>
+      <Hints><Optional /><VesselMorphPort name="Centerlines" /></Hints>
       </InputProperty>
       <DoubleVectorProperty name="ControlPointSpacing" command="SetControlPointSpacing" number_of_elements="1" default_values="1.0">
         <DoubleRangeDomain name="range" min="0.05" max="100" />
@@ -39,7 +40,7 @@
       <OutputPort name="Tree" index="1" />
       <OutputPort name="ControlPoints" index="2" />
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/VesselModel.svg" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

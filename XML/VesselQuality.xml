@@ -24,7 +24,7 @@
         <Documentation>The vessel surface (polygons; they are fan-triangulated for the measures).</Documentation>
       </InputProperty>
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/VesselQuality.svg" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -32,7 +32,7 @@
       <OutputPort name="Volume Mesh" index="0" />
       <OutputPort name="Boundary" index="1" />
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/VolumeMesh.svg" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

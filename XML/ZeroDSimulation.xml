@@ -17,6 +17,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
         <Documentation>Centerlines with a radius array.</Documentation>
+      <Hints><VesselMorphPort name="Centerlines" /></Hints>
       </InputProperty>
       <DoubleVectorProperty name="Inflow" command="SetInflow" number_of_elements="1" default_values="5">
         <Documentation>Steady (or mean, with Pulsatile) inflow (cm^3/s).</Documentation>
@@ -78,7 +79,7 @@
       <OutputPort name="FlowAndPressure" index="0" />
       <OutputPort name="Centerlines" index="1" />
       <Hints>
-        <ShowInMenu category="VesselMorph" />
+        <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/ZeroDSimulation.svg" />
         <View type="XYChartView" port="0" />
       </Hints>
     </SourceProxy>
