@@ -70,6 +70,8 @@
       <Hints>
         <ShowInMenu category="VesselMorph" icon=":/VesselMorph/Icons/Stenosis.svg" />
         <Visibility replace_input="1" />
+        <!-- Control points are shown by the handle widget while the panel is open, not by default. -->
+        <View type="None" port="2" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>
