@@ -18,6 +18,13 @@ struct vtkTortuosityWeights
   std::vector<vesselmorph::VertexWeights> Weights;
 };
 
+/** The drag simulated so far, continued while the drag path only grows (a GUI drag). */
+struct vtkTortuosityDrag
+{
+  unsigned long Generation = 0;
+  std::unique_ptr<vesselmorph::DragSimulation> Simulation;
+};
+
 vtkTortuosityFilter::vtkTortuosityFilter() = default;
 vtkTortuosityFilter::~vtkTortuosityFilter() = default;
 
@@ -100,7 +107,14 @@ void vtkTortuosityFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVess
   drag.particles.iterations = this->Iterations;
   drag.particles.stiffness = this->Stiffness;
   drag.particles.damping = this->Damping;
-  const auto bones = vesselmorph::simulateDrag(tree, pinned, drag);
+  if (!this->Drag || this->Drag->Generation != model.Generation ||
+    !this->Drag->Simulation->isFor(pinned, drag.handle, drag.particles))
+  {
+    this->Drag = std::make_unique<vtkTortuosityDrag>();
+    this->Drag->Generation = model.Generation;
+    this->Drag->Simulation = std::make_unique<vesselmorph::DragSimulation>(tree, pinned, drag.handle, drag.particles);
+  }
+  const auto bones = this->Drag->Simulation->follow(drag.path, drag.relaxationSteps);
   for (size_t i = 0; i < bones.size(); ++i)
   {
     result.ControlPoints.push_back(bones[i].position);

@@ -14,7 +14,9 @@
  * The surface follows by linear blend skinning (or dual-quaternion skinning): each wall vertex
  * uses its BonesPerVertex nearest control points of its own branch with weights (1/d)^s
  * normalised (s = SkinningExponent); cap vertices use one bone, so caps stay planar. The
- * binding is computed once per input and reused while only the drag changes. The output
+ * binding is computed once per input and reused while only the drag changes, and a drag path
+ * that extends the previous one (a GUI drag, one position per mouse motion) only simulates its
+ * new steps. The output
  * centerlines move with the same bones; their direction arrays are turned, radii kept.
  * Deterministic: the same properties give the same output.
  */
@@ -27,6 +29,7 @@
 #include <vector> // for std::vector
 
 struct vtkTortuosityWeights;
+struct vtkTortuosityDrag;
 
 class VESSELMORPHFILTERS_EXPORT vtkTortuosityFilter : public vtkVesselMorphFilter
 {
@@ -155,6 +158,7 @@ private:
   void operator=(const vtkTortuosityFilter&) = delete;
 
   std::unique_ptr<vtkTortuosityWeights> Weights;
+  std::unique_ptr<vtkTortuosityDrag> Drag;
 };
 
 #endif

@@ -451,6 +451,10 @@ void pqCenterlinePointPropertyWidget::endDrag()
     }
   }
   END_UNDO_SET();
+  if (this->Source)
+  {
+    this->Source->setModifiedState(pqProxy::UNMODIFIED); // the handle's own link marked it
+  }
   this->refreshControlPoints();
   pqApplicationCore::instance()->render(); // every view, the 0D chart included
 }

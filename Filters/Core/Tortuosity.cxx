@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace vesselmorph
 {
@@ -81,21 +82,11 @@ std::vector<Eigen::Vector3d> straightPath(const Eigen::Vector3d& from, const Eig
   return path;
 }
 
-std::vector<BoneTransform> simulateDrag(const VesselTree& tree, const std::vector<bool>& pinned,
-  const DragParameters& drag)
+namespace
+{
+OrientedParticles restParticles(const VesselTree& tree, const std::vector<bool>& pinned, const ParticleParameters& p)
 {
   const auto& controls = tree.controlPoints();
-  if (drag.path.empty())
-  {
-    throw InputError("the drag has no step: NumberOfSteps must be at least 1 (or give a DragPath)");
-  }
-  for (const auto& p : drag.path)
-  {
-    if (!p.allFinite())
-    {
-      throw InputError("the drag path has a non-finite position (TargetPosition or DragPath is NaN or Inf)");
-    }
-  }
   std::vector<Eigen::Vector3d> rest(controls.size());
   std::vector<std::vector<int>> neighbours(controls.size());
   for (size_t i = 0; i < controls.size(); ++i)
@@ -103,24 +94,75 @@ std::vector<BoneTransform> simulateDrag(const VesselTree& tree, const std::vecto
     rest[i] = controls[i].position;
     neighbours[i] = controls[i].neighbours;
   }
-  OrientedParticles particles(rest, neighbours, pinned, drag.particles);
-  for (const auto& position : drag.path)
+  return OrientedParticles(rest, neighbours, pinned, p);
+}
+}
+
+DragSimulation::DragSimulation(
+  const VesselTree& tree, std::vector<bool> pinned, int handle, const ParticleParameters& particles)
+  : Tree(tree)
+  , Pinned(std::move(pinned))
+  , Handle(handle)
+  , Parameters(particles)
+  , AtRest(restParticles(tree, Pinned, particles))
+  , Particles(AtRest)
+{
+}
+
+bool DragSimulation::isFor(const std::vector<bool>& pinned, int handle, const ParticleParameters& p) const
+{
+  const ParticleParameters& q = this->Parameters;
+  return pinned == this->Pinned && handle == this->Handle && p.iterations == q.iterations &&
+    p.stiffness == q.stiffness && p.damping == q.damping && p.particleSize == q.particleSize;
+}
+
+std::vector<BoneTransform> DragSimulation::follow(const std::vector<Eigen::Vector3d>& path, int relaxationSteps)
+{
+  if (path.empty())
   {
-    particles.step(drag.handle, position);
+    throw InputError("the drag has no step: NumberOfSteps must be at least 1 (or give a DragPath)");
   }
-  for (int k = 0; k < drag.relaxationSteps; ++k)
+  for (const auto& p : path)
   {
-    particles.step(drag.handle, drag.path.back());
+    if (!p.allFinite())
+    {
+      throw InputError("the drag path has a non-finite position (TargetPosition or DragPath is NaN or Inf)");
+    }
   }
+  const bool continues =
+    path.size() >= this->Followed.size() && std::equal(this->Followed.begin(), this->Followed.end(), path.begin());
+  if (!continues)
+  {
+    this->Particles = this->AtRest;
+    this->Followed.clear();
+  }
+  for (size_t k = this->Followed.size(); k < path.size(); ++k)
+  {
+    this->Particles.step(this->Handle, path[k]);
+  }
+  this->Followed = path;
+  OrientedParticles relaxed = this->Particles;
+  for (int k = 0; k < relaxationSteps; ++k)
+  {
+    relaxed.step(this->Handle, path.back());
+  }
+  const auto& controls = this->Tree.controlPoints();
   std::vector<BoneTransform> bones(controls.size());
   for (size_t i = 0; i < controls.size(); ++i)
   {
-    bones[i].rest = rest[i];
-    bones[i].position = particles.positions()[i];
+    bones[i].rest = controls[i].position;
+    bones[i].position = relaxed.positions()[i];
     // A pinned junction holds the other branches still: its bone must not turn them.
-    bones[i].rotation = pinned[i] && controls[i].junction ? Eigen::Matrix3d::Identity() : particles.rotations()[i];
+    bones[i].rotation =
+      this->Pinned[i] && controls[i].junction ? Eigen::Matrix3d::Identity() : relaxed.rotations()[i];
   }
   return bones;
+}
+
+std::vector<BoneTransform> simulateDrag(const VesselTree& tree, const std::vector<bool>& pinned,
+  const DragParameters& drag)
+{
+  return DragSimulation(tree, pinned, drag.handle, drag.particles).follow(drag.path, drag.relaxationSteps);
 }
 
 std::vector<Eigen::Vector3d> moveAlongTree(const VesselTree& tree, const std::vector<BoneTransform>& bones,

@@ -37,7 +37,38 @@ struct DragParameters
 /** Straight path from `from` to `to` in `steps` equal increments (the last one is `to`). */
 std::vector<Eigen::Vector3d> straightPath(const Eigen::Vector3d& from, const Eigen::Vector3d& to, int steps);
 
-/** Runs the oriented-particles drag; returns every control point's bone transform. */
+/**
+ * @class DragSimulation
+ * @brief An oriented-particles drag that continues: a path that extends the one followed so far
+ * costs only its new steps (a GUI drag adds one position per mouse motion), with the same result
+ * as following the whole path from rest.
+ */
+class DragSimulation
+{
+public:
+  DragSimulation(const VesselTree& tree, std::vector<bool> pinned, int handle, const ParticleParameters& particles);
+
+  /** Whether this simulation is the one for these pins, handle and parameters. */
+  bool isFor(const std::vector<bool>& pinned, int handle, const ParticleParameters& particles) const;
+
+  /**
+   * Every control point's bone transform after the handle followed `path` (one time step per
+   * position) and then `relaxationSteps` steps held at its end. Throws InputError for an empty
+   * path or a non-finite position.
+   */
+  std::vector<BoneTransform> follow(const std::vector<Eigen::Vector3d>& path, int relaxationSteps);
+
+private:
+  const VesselTree& Tree;
+  std::vector<bool> Pinned;
+  int Handle;
+  ParticleParameters Parameters;
+  OrientedParticles AtRest;
+  OrientedParticles Particles; // after the steps of Followed
+  std::vector<Eigen::Vector3d> Followed;
+};
+
+/** Runs the oriented-particles drag from rest; returns every control point's bone transform. */
 std::vector<BoneTransform> simulateDrag(const VesselTree& tree, const std::vector<bool>& pinned,
   const DragParameters& drag);
 

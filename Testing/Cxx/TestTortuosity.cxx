@@ -290,3 +290,45 @@ TEST(Tortuosity, HandleErrors)
   drag.handle = handle;
   EXPECT_THROW(simulateDrag(t.tree, pinned, drag), InputError); // no step
 }
+
+TEST(Tortuosity, ContinuedDragEqualsTheWholeDragFromRest)
+{
+  const auto t = tube();
+  const auto pinned = pinnedControlPoints(t.tree, {});
+  const int handle = handleControlPoint(t.tree, pinned, Eigen::Vector3d(0, 0, 6));
+  const Eigen::Vector3d grab = t.tree.controlPoints()[handle].position;
+  DragParameters whole;
+  whole.handle = handle;
+  whole.path = straightPath(grab, grab + Eigen::Vector3d(3, 1, 0), 30);
+  const auto expected = simulateDrag(t.tree, pinned, whole);
+
+  // One mouse motion at a time, as the GUI drags: each update only adds one step.
+  DragSimulation live(t.tree, pinned, handle, whole.particles);
+  std::vector<BoneTransform> bones;
+  for (size_t k = 1; k <= whole.path.size(); ++k)
+  {
+    bones = live.follow({ whole.path.begin(), whole.path.begin() + k }, whole.relaxationSteps);
+  }
+  double largest = 0.0;
+  for (size_t i = 0; i < bones.size(); ++i)
+  {
+    EXPECT_EQ(bones[i].position, expected[i].position) << "control point " << i;
+    EXPECT_EQ(bones[i].rotation, expected[i].rotation) << "control point " << i;
+    largest = std::max(largest, (bones[i].position - bones[i].rest).norm());
+  }
+  EXPECT_GT(largest, 2.0); // the drag did move the chain
+
+  // A path that does not extend the last one starts again from rest.
+  DragParameters other = whole;
+  other.path = straightPath(grab, grab + Eigen::Vector3d(-2, 0, 0), 10);
+  const auto restarted = live.follow(other.path, other.relaxationSteps);
+  const auto fresh = simulateDrag(t.tree, pinned, other);
+  for (size_t i = 0; i < restarted.size(); ++i)
+  {
+    EXPECT_EQ(restarted[i].position, fresh[i].position) << "control point " << i;
+  }
+  EXPECT_TRUE(live.isFor(pinned, handle, whole.particles));
+  ParticleParameters stiffer = whole.particles;
+  stiffer.stiffness = 0.9;
+  EXPECT_FALSE(live.isFor(pinned, handle, stiffer));
+}

@@ -1,0 +1,69 @@
+"""The GUI's live Tortuosity drag on the real models in ../shared/data: each mouse motion appends
+one handle position to DragPath, updates the pipeline and renders the view (what the handle
+widget does per motion). Prints the median time per motion and the updates per second.
+A bench, not a test.
+
+    PV_PLUGIN_PATH=build/lib/paraview-5.11/plugins/VesselMorph VESSELMORPH_SHARED_DATA=../shared/data \\
+        xvfb-run -a pvpython Testing/Benchmark/LiveDragBench.py [motions]
+"""
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+
+from paraview import servermanager as sm
+from paraview.simple import CreateView, OpenDataFile, Render, ResetCamera, Show, Tortuosity
+
+motions = int(sys.argv[1]) if len(sys.argv) > 1 else 40
+root = os.path.join(os.environ.get("VESSELMORPH_SHARED_DATA", "../shared/data"), "models")
+models = [
+    ("SimVascular aorto-iliac demo", "sv_demo_aortoiliac/model_surface.vtp", "sv_demo_aortoiliac/centerlines.vtp"),
+    ("VMR 0003 aortic arch", "vmr0003_aortic_arch/svprojects_0003_H_AO_SVD_Models_0065_1001.vtp",
+     "vmr0003_aortic_arch/svprojects_0003_H_AO_SVD_Models_0065_1001_slicer.vtp"),
+    ("VMTK aorta", "vmtk_aorta/aorta-surface.vtp", "vmtk_aorta/aorta-centerline.vtp"),
+    ("VMTK aorta subdivided", "vmtk_aorta/aorta-surface-subdivided-206k.vtp", "vmtk_aorta/aorta-centerline.vtp"),
+    ("coronary phantom", "coronary_phantom/coronary-phantom-surface.stl",
+     "coronary_phantom/coronary-phantom-centerlines.vtk"),
+]
+view = CreateView("RenderView")
+view.ViewSize = [800, 600]
+print("%-30s %9s %12s %12s %10s" % ("model", "vertices", "first (s)", "motion (ms)", "updates/s"))
+for name, surface_file, centerline_file in models:
+    if not os.path.exists(os.path.join(root, surface_file)):
+        print("%-30s skipped: shared data not found" % name)
+        continue
+    surface = OpenDataFile(os.path.join(root, surface_file))
+    centerlines = OpenDataFile(os.path.join(root, centerline_file))
+    lines = np.asarray(sm.Fetch(centerlines).GetPoints().GetData())
+    drag = Tortuosity(Input=surface, Centerlines=centerlines, HandlePosition=list(lines[len(lines) // 4]))
+    start = time.perf_counter()
+    drag.UpdatePipeline()
+    first = time.perf_counter() - start
+    # Grab the unpinned control point nearest a quarter along the centerline and move it
+    # sideways by one control-point spacing (one mean radius) over the motions, as a mouse does.
+    drag.UpdatePropertyInformation()
+    info = np.array(drag.GetProperty("ControlPointInformation")).reshape(-1, 8)
+    free = np.flatnonzero(info[:, 6] != 1)
+    grab = info[free[np.argmin(np.linalg.norm(info[free, :3] - lines[len(lines) // 4], axis=1))]]
+    spacing = np.linalg.norm(grab[:3] - info[int(grab[7]), :3])
+    tangent = (grab[:3] - info[int(grab[7]), :3]) / spacing
+    direction = np.cross(tangent, [0.0, 0.0, 1.0] if abs(tangent[2]) < 0.9 else [1.0, 0.0, 0.0])
+    direction /= np.linalg.norm(direction)
+    drag.HandlePosition = list(grab[:3])
+    shown = Show(drag, view)
+    ResetCamera(view)
+    Render(view)
+    path, times = [], []
+    for k in range(1, motions + 1):
+        start = time.perf_counter()
+        path.extend(grab[:3] + direction * spacing * k / motions)
+        drag.DragPath = path
+        drag.TargetPosition = path[-3:]
+        drag.UpdatePipeline()
+        Render(view)
+        times.append(time.perf_counter() - start)
+    median = statistics.median(times)
+    points = drag.GetDataInformation().GetNumberOfPoints()
+    print("%-30s %9d %12.2f %12.1f %10.1f" % (name, points, first, 1e3 * median, 1.0 / median))
