@@ -1,7 +1,9 @@
 #include "pqCenterlinePointPropertyWidget.h"
 
 #include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
 #include "pqDoubleLineEdit.h"
+#include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqPointPickingHelper.h"
 #include "pqProxy.h"
@@ -113,11 +115,21 @@ pqCenterlinePointPropertyWidget::pqCenterlinePointPropertyWidget(
   this->connect(this, SIGNAL(interaction()), SLOT(dragMotion()));
   this->connect(this, SIGNAL(endInteraction()), SLOT(endDrag()));
 
-  this->Source = pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(smproxy);
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  this->Source = model->findItem<pqPipelineSource*>(smproxy);
   if (this->Source)
   {
     this->connect(this->Source, SIGNAL(dataUpdated(pqPipelineSource*)), SLOT(refreshControlPoints()));
   }
+  // The first Apply shows the surface after the data update: make it see-through then.
+  QObject::connect(model, &pqServerManagerModel::representationAdded, this, [this](pqRepresentation* added) {
+    auto* shown = qobject_cast<pqDataRepresentation*>(added);
+    if (this->Selected && shown && shown->getInput() == this->Source && shown->getOutputPortFromInput() &&
+      shown->getOutputPortFromInput()->getPortNumber() == 0)
+    {
+      QTimer::singleShot(0, this, [this]() { this->showControlPoints(this->Selected && this->isWidgetVisible()); });
+    }
+  });
   this->refreshControlPoints();
 }
 

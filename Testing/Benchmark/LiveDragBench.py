@@ -1,6 +1,7 @@
 """The GUI's live Tortuosity drag on the real models in ../shared/data: each mouse motion appends
 one handle position to DragPath, updates the pipeline and renders the view (what the handle
-widget does per motion). Prints the median time per motion and the updates per second.
+widget does per motion). Prints the medians of the update and of the render per motion, and
+the updates per second they allow.
 A bench, not a test.
 
     PV_PLUGIN_PATH=build/lib/paraview-5.11/plugins/VesselMorph VESSELMORPH_SHARED_DATA=../shared/data \\
@@ -29,7 +30,7 @@ models = [
 ]
 view = CreateView("RenderView")
 view.ViewSize = [800, 600]
-print("%-30s %9s %12s %12s %10s" % ("model", "vertices", "first (s)", "motion (ms)", "updates/s"))
+print("%-30s %9s %10s %10s %10s %10s" % ("model", "vertices", "first (s)", "update ms", "render ms", "updates/s"))
 for name, surface_file, centerline_file in models:
     if not os.path.exists(os.path.join(root, surface_file)):
         print("%-30s skipped: shared data not found" % name)
@@ -37,33 +38,42 @@ for name, surface_file, centerline_file in models:
     surface = OpenDataFile(os.path.join(root, surface_file))
     centerlines = OpenDataFile(os.path.join(root, centerline_file))
     lines = np.asarray(sm.Fetch(centerlines).GetPoints().GetData())
-    drag = Tortuosity(Input=surface, Centerlines=centerlines, HandlePosition=list(lines[len(lines) // 4]))
-    start = time.perf_counter()
-    drag.UpdatePipeline()
-    first = time.perf_counter() - start
+    drag = Tortuosity(Input=surface, Centerlines=centerlines)
+    # A first update (binding included) with the handle a quarter along the centerline, or a
+    # little farther where that is a pinned point.
+    for fraction in np.linspace(0.25, 0.75, 11):
+        drag.HandlePosition = list(lines[int(fraction * len(lines))])
+        start = time.perf_counter()
+        drag.UpdatePipeline()
+        first = time.perf_counter() - start
+        drag.UpdatePropertyInformation()
+        info = np.array(drag.GetProperty("ControlPointInformation")).reshape(-1, 8)
+        if len(info):
+            break
     # Grab the unpinned control point nearest a quarter along the centerline and move it
     # sideways by one control-point spacing (one mean radius) over the motions, as a mouse does.
-    drag.UpdatePropertyInformation()
-    info = np.array(drag.GetProperty("ControlPointInformation")).reshape(-1, 8)
     free = np.flatnonzero(info[:, 6] != 1)
-    grab = info[free[np.argmin(np.linalg.norm(info[free, :3] - lines[len(lines) // 4], axis=1))]]
+    grab = info[free[np.argmin(np.linalg.norm(info[free, :3] - np.array(drag.HandlePosition), axis=1))]]
     spacing = np.linalg.norm(grab[:3] - info[int(grab[7]), :3])
     tangent = (grab[:3] - info[int(grab[7]), :3]) / spacing
     direction = np.cross(tangent, [0.0, 0.0, 1.0] if abs(tangent[2]) < 0.9 else [1.0, 0.0, 0.0])
     direction /= np.linalg.norm(direction)
     drag.HandlePosition = list(grab[:3])
-    shown = Show(drag, view)
+    Show(drag, view)
     ResetCamera(view)
     Render(view)
-    path, times = [], []
+    path, updates, renders = [], [], []
     for k in range(1, motions + 1):
         start = time.perf_counter()
         path.extend(grab[:3] + direction * spacing * k / motions)
         drag.DragPath = path
         drag.TargetPosition = path[-3:]
         drag.UpdatePipeline()
+        updated = time.perf_counter()
         Render(view)
-        times.append(time.perf_counter() - start)
-    median = statistics.median(times)
+        updates.append(updated - start)
+        renders.append(time.perf_counter() - updated)
+    update, render = statistics.median(updates), statistics.median(renders)
     points = drag.GetDataInformation().GetNumberOfPoints()
-    print("%-30s %9d %12.2f %12.1f %10.1f" % (name, points, first, 1e3 * median, 1.0 / median))
+    print("%-30s %9d %10.2f %10.1f %10.1f %10.1f" % (name, points, first, 1e3 * update, 1e3 * render,
+                                                      1.0 / (update + render)))
