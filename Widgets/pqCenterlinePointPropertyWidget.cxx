@@ -239,6 +239,10 @@ void pqCenterlinePointPropertyWidget::refreshControlPoints()
     // Not while the pipeline reports its update: showing a port updates it again.
     QTimer::singleShot(0, this, [this]() { this->showControlPoints(this->Selected && this->isWidgetVisible()); });
   }
+  if (!this->GrabProperty && !this->ControlPoints.empty())
+  {
+    QTimer::singleShot(0, this, &pqCenterlinePointPropertyWidget::keepOnCenterline);
+  }
   if (this->ControlPoints.empty())
   {
     this->Status->setText(tr("Apply to see the control points. Press P over the view to pick a point."));
@@ -320,6 +324,26 @@ std::array<double, 3> pqCenterlinePointPropertyWidget::onCenterline(const std::a
     }
   }
   return best;
+}
+
+void pqCenterlinePointPropertyWidget::keepOnCenterline()
+{
+  // A default or typed centre off the vessel: the tool used the nearest centerline point, so
+  // show (and keep) the handle there.
+  std::array<double, 3> position;
+  vtkSMPropertyHelper(this->TargetProperty).Get(position.data(), 3);
+  const std::array<double, 3> snapped = this->onCenterline(position);
+  if (this->ControlPoints.empty() || this->Dragging || std::sqrt(distance2(position, snapped)) < 1e-9 ||
+    !this->isApplied() || (this->Source && this->Source->modifiedState() != pqProxy::UNMODIFIED))
+  {
+    return;
+  }
+  SCOPED_UNDO_EXCLUDE();
+  vtkSMPropertyHelper(this->TargetProperty).Set(snapped.data(), 3);
+  this->proxy()->UpdateVTKObjects();
+  this->Source->updatePipeline();
+  this->Source->setModifiedState(pqProxy::UNMODIFIED);
+  pqApplicationCore::instance()->render();
 }
 
 void pqCenterlinePointPropertyWidget::setHandle(const std::array<double, 3>& p)

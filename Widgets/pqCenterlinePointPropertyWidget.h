@@ -58,6 +58,7 @@ private Q_SLOTS:
   void refreshControlPoints();
   void pinToggled(int row, int column);
   void rowActivated(int row, int column);
+  void keepOnCenterline();
 
 private:
   Q_DISABLE_COPY(pqCenterlinePointPropertyWidget)
