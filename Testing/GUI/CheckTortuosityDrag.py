@@ -38,6 +38,15 @@ moved = np.linalg.norm(gui - rest, axis=1).max()
 check_close(float(moved), float(np.linalg.norm(target - handle)), 0.05 * radius,
             "the wall moves as far as the handle")
 
+# Pinning control point 3 from the widget's table: it returns to rest, the drag stays.
+pinned_stage = stages["pinned"]
+check(pinned_stage["PinnedPointIds"] == [3], "the table pinned control point 3: %s" % pinned_stage["PinnedPointIds"])
+check(pinned_stage["DragPath"] == drag["DragPath"], "pinning keeps the recorded drag")
+after = fetch(OpenDataFile(os.path.join(out, "GuiTortuosity1ControlPointspinned.vtp")))
+check(int(np.asarray(after.PointData["Role"])[3]) == 1, "control point 3 is shown pinned")
+check_close(float(np.linalg.norm(np.asarray(after.Points)[3] - np.asarray(after.PointData["RestPosition"])[3])), 0.0,
+            1e-12, "the pinned control point is back at rest")
+
 # The trace of the GUI session, replayed here, gives the same surface.
 namespace = {}
 exec(open(os.path.join(out, "GuiTortuosity1Trace.py")).read(), namespace)

@@ -29,4 +29,8 @@ def finish(tool="Tortuosity1"):
         trace.write(smtrace.stop_trace() or "")
     proxy = FindSource(tool)
     SaveData(os.path.join(OUTPUT, "Gui%sSurface.vtp" % tool), proxy=OutputPort(proxy, 0))
-    SaveData(os.path.join(OUTPUT, "Gui%sControlPoints.vtp" % tool), proxy=OutputPort(proxy, 2))
+    save_control_points("", tool)
+
+
+def save_control_points(stage, tool="Tortuosity1"):
+    SaveData(os.path.join(OUTPUT, "Gui%sControlPoints%s.vtp" % (tool, stage)), proxy=OutputPort(FindSource(tool), 2))
