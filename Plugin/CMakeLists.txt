@@ -1,12 +1,16 @@
-# GUI parts: the centerline handle widget, the toolbar and the input auto-connection.
-set(gui_interfaces)
-set(gui_sources)
+# GUI parts: the handle and sphere widgets, the toolbar and the input auto-connection.
 paraview_plugin_add_property_widget(
   KIND GROUP_WIDGET
   TYPE "vesselmorph_centerline_point"
   CLASS_NAME pqCenterlinePointPropertyWidget
   INTERFACES widget_interfaces
   SOURCES widget_sources)
+paraview_plugin_add_property_widget(
+  KIND GROUP_WIDGET
+  TYPE "vesselmorph_aneurysm_sphere"
+  CLASS_NAME pqAneurysmSpherePropertyWidget
+  INTERFACES sphere_interfaces
+  SOURCES sphere_sources)
 paraview_plugin_add_toolbar(
   CLASS_NAME pqVesselMorphToolBar
   INTERFACES toolbar_interfaces
@@ -16,8 +20,12 @@ paraview_plugin_add_auto_start(
   INTERFACES behavior_interfaces
   SOURCES behavior_sources)
 set(widgets_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Widgets")
-list(APPEND gui_interfaces ${widget_interfaces} ${toolbar_interfaces} ${behavior_interfaces})
-list(APPEND gui_sources ${widget_sources} ${toolbar_sources} ${behavior_sources}
+set(gui_interfaces ${widget_interfaces} ${sphere_interfaces} ${toolbar_interfaces} ${behavior_interfaces})
+set(gui_sources ${widget_sources} ${sphere_sources} ${toolbar_sources} ${behavior_sources}
+  "${widgets_dir}/pqVesselMorphControlPoints.cxx"
+  "${widgets_dir}/pqVesselMorphControlPoints.h"
+  "${widgets_dir}/pqAneurysmSpherePropertyWidget.cxx"
+  "${widgets_dir}/pqAneurysmSpherePropertyWidget.h"
   "${widgets_dir}/pqCenterlinePointPropertyWidget.cxx"
   "${widgets_dir}/pqCenterlinePointPropertyWidget.h"
   "${widgets_dir}/pqVesselMorphToolBar.cxx"

@@ -9,6 +9,7 @@
 #include "pqProxy.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
+#include "pqVesselMorphControlPoints.h"
 #include "pqView.h"
 #include "vtkDataObject.h"
 #include "vtkSMPVRepresentationProxy.h"
@@ -28,20 +29,12 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 namespace
 {
 constexpr int ControlPointsPort = 2;
-// Roles as the filters number them (vtkVesselMorphResult::ControlPointRole).
-constexpr int PinnedRole = 1;
-constexpr int HandleRole = 2;
-
-double distance2(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2);
-}
+constexpr int PinnedRole = pqVesselMorphControlPoints::PINNED;
+constexpr int HandleRole = pqVesselMorphControlPoints::HANDLE;
 }
 
 pqCenterlinePointPropertyWidget::pqCenterlinePointPropertyWidget(
@@ -215,19 +208,7 @@ void pqCenterlinePointPropertyWidget::showControlPoints(bool visible)
 
 void pqCenterlinePointPropertyWidget::refreshControlPoints()
 {
-  this->ControlPoints.clear();
-  vtkSMProxy* smproxy = this->proxy();
-  if (this->ControlPointsProperty)
-  {
-    smproxy->UpdatePropertyInformation(this->ControlPointsProperty);
-    const std::vector<double> values = vtkSMPropertyHelper(this->ControlPointsProperty).GetDoubleArray();
-    for (size_t k = 0; k + 8 <= values.size(); k += 8)
-    {
-      this->ControlPoints.push_back({ { values[k], values[k + 1], values[k + 2] },
-        { values[k + 3], values[k + 4], values[k + 5] }, static_cast<int>(values[k + 6]),
-        static_cast<int>(values[k + 7]) });
-    }
-  }
+  this->ControlPoints.update(this->proxy(), this->ControlPointsProperty);
   if (this->DragPathProperty && !this->Dragging)
   {
     const std::vector<double> path = vtkSMPropertyHelper(this->DragPathProperty).GetDoubleArray();
@@ -251,14 +232,14 @@ void pqCenterlinePointPropertyWidget::refreshControlPoints()
   {
     this->Status->setText(tr("%1 control points. Drag the handle to bend the vessel live; press P (Ctrl+P: on a "
                              "mesh point) over a control point to grab it. Drag steps: %2.")
-                            .arg(this->ControlPoints.size())
+                            .arg(this->ControlPoints.points().size())
                             .arg(this->DragPath.size() / 3));
   }
   else
   {
     this->Status->setText(tr("%1 control points; orange ones are inside the region of influence. The handle "
                              "snaps onto the centerline; press P over the view to pick a point.")
-                            .arg(this->ControlPoints.size()));
+                            .arg(this->ControlPoints.points().size()));
   }
 
   if (this->Table)
@@ -273,10 +254,10 @@ void pqCenterlinePointPropertyWidget::refreshControlPoints()
         extra.push_back(pins.GetAsInt(k));
       }
     }
-    this->Table->setRowCount(this->ControlPoints.size());
-    for (int i = 0; i < this->ControlPoints.size(); ++i)
+    this->Table->setRowCount(this->ControlPoints.points().size());
+    for (int i = 0; i < this->ControlPoints.points().size(); ++i)
     {
-      const ControlPoint& point = this->ControlPoints[i];
+      const pqVesselMorphControlPoints::Point& point = this->ControlPoints.points()[i];
       const bool extraPin = std::find(extra.begin(), extra.end(), i) != extra.end();
       const bool toolPin = point.role == PinnedRole && !extraPin;
       auto* id = new QTableWidgetItem(QString::number(i));
@@ -296,44 +277,14 @@ void pqCenterlinePointPropertyWidget::refreshControlPoints()
   }
 }
 
-std::array<double, 3> pqCenterlinePointPropertyWidget::onCenterline(const std::array<double, 3>& p) const
-{
-  // The centerline between control points is the segment to each one's upstream neighbour.
-  std::array<double, 3> best = p;
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (const ControlPoint& point : this->ControlPoints)
-  {
-    const std::array<double, 3>& a = point.rest;
-    const std::array<double, 3>& b = point.upstream >= 0 ? this->ControlPoints[point.upstream].rest : a;
-    double ab[3], ap[3];
-    double length2 = 0.0, along = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      ab[i] = b[i] - a[i];
-      ap[i] = p[i] - a[i];
-      length2 += ab[i] * ab[i];
-      along += ab[i] * ap[i];
-    }
-    const double t = length2 > 0.0 ? std::clamp(along / length2, 0.0, 1.0) : 0.0;
-    const std::array<double, 3> q = { a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2] };
-    const double d = distance2(p, q);
-    if (d < bestDistance)
-    {
-      bestDistance = d;
-      best = q;
-    }
-  }
-  return best;
-}
-
 void pqCenterlinePointPropertyWidget::keepOnCenterline()
 {
   // A default or typed centre off the vessel: the tool used the nearest centerline point, so
   // show (and keep) the handle there.
   std::array<double, 3> position;
   vtkSMPropertyHelper(this->TargetProperty).Get(position.data(), 3);
-  const std::array<double, 3> snapped = this->onCenterline(position);
-  if (this->ControlPoints.empty() || this->Dragging || std::sqrt(distance2(position, snapped)) < 1e-9 ||
+  const std::array<double, 3> snapped = this->ControlPoints.onCenterline(position);
+  if (this->ControlPoints.empty() || this->Dragging || pqVesselMorphControlPoints::distance(position, snapped) < 1e-9 ||
     !this->isApplied() || (this->Source && this->Source->modifiedState() != pqProxy::UNMODIFIED))
   {
     return;
@@ -360,20 +311,10 @@ void pqCenterlinePointPropertyWidget::pick(double x, double y, double z)
   const std::array<double, 3> picked = { x, y, z };
   if (!this->GrabProperty)
   {
-    this->setHandle(this->ControlPoints.empty() ? picked : this->onCenterline(picked));
+    this->setHandle(this->ControlPoints.empty() ? picked : this->ControlPoints.onCenterline(picked));
     return;
   }
-  int nearest = -1;
-  double nearestDistance = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < this->ControlPoints.size(); ++i)
-  {
-    const double d = distance2(picked, this->ControlPoints[i].current);
-    if (this->ControlPoints[i].role != PinnedRole && d < nearestDistance)
-    {
-      nearest = i;
-      nearestDistance = d;
-    }
-  }
+  const int nearest = this->ControlPoints.nearestUnpinned(picked);
   if (nearest >= 0)
   {
     this->grab(nearest);
@@ -382,7 +323,7 @@ void pqCenterlinePointPropertyWidget::pick(double x, double y, double z)
 
 void pqCenterlinePointPropertyWidget::rowActivated(int row, int)
 {
-  if (row >= 0 && row < this->ControlPoints.size() && this->ControlPoints[row].role != PinnedRole)
+  if (row >= 0 && row < this->ControlPoints.points().size() && this->ControlPoints.points()[row].role != PinnedRole)
   {
     this->grab(row);
   }
@@ -390,12 +331,12 @@ void pqCenterlinePointPropertyWidget::rowActivated(int row, int)
 
 void pqCenterlinePointPropertyWidget::grab(int controlPoint)
 {
-  if (this->ControlPoints[controlPoint].role == HandleRole)
+  if (this->ControlPoints.points()[controlPoint].role == HandleRole)
   {
     return; // already the dragged one: keep its drag
   }
   // A new grab starts a new drag from the rest shape; chain another Tortuosity to keep this one.
-  const std::array<double, 3>& rest = this->ControlPoints[controlPoint].rest;
+  const std::array<double, 3>& rest = this->ControlPoints.points()[controlPoint].rest;
   SCOPED_UNDO_SET(tr("Grab Control Point"));
   SM_SCOPED_TRACE(PropertiesModified).arg("proxy", this->proxy());
   vtkSMPropertyHelper(this->GrabProperty).Set(rest.data(), 3);
@@ -473,7 +414,7 @@ void pqCenterlinePointPropertyWidget::endDrag()
     {
       std::array<double, 3> position;
       vtkSMPropertyHelper(this->widgetProxy(), "WorldPosition").Get(position.data(), 3);
-      this->setHandle(this->onCenterline(position));
+      this->setHandle(this->ControlPoints.onCenterline(position));
     }
     return;
   }
@@ -497,7 +438,7 @@ void pqCenterlinePointPropertyWidget::endDrag()
 
 void pqCenterlinePointPropertyWidget::pinToggled(int row, int column)
 {
-  if (column != 2 || !this->PinnedProperty || row < 0 || row >= this->ControlPoints.size())
+  if (column != 2 || !this->PinnedProperty || row < 0 || row >= this->ControlPoints.points().size())
   {
     return;
   }

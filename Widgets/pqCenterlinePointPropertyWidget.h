@@ -25,6 +25,7 @@
 #define pqCenterlinePointPropertyWidget_h
 
 #include "pqInteractivePropertyWidget.h"
+#include "pqVesselMorphControlPoints.h"
 
 #include <QPointer>
 #include <QVector>
@@ -63,19 +64,9 @@ private Q_SLOTS:
 private:
   Q_DISABLE_COPY(pqCenterlinePointPropertyWidget)
 
-  /** One control point as the tool reported it. */
-  struct ControlPoint
-  {
-    std::array<double, 3> rest;
-    std::array<double, 3> current;
-    int role;
-    int upstream;
-  };
-
   bool dragsLive() const;
   bool isApplied() const;
   void grab(int controlPoint);
-  std::array<double, 3> onCenterline(const std::array<double, 3>& p) const;
   void setHandle(const std::array<double, 3>& p);
   void pushAndUpdate();
   void showControlPoints(bool visible);
@@ -85,7 +76,7 @@ private:
   vtkSMProperty* PinnedProperty = nullptr;
   vtkSMProperty* TargetProperty = nullptr;
   vtkSMProperty* ControlPointsProperty = nullptr;
-  QVector<ControlPoint> ControlPoints;
+  pqVesselMorphControlPoints ControlPoints;
   QVector<double> DragPath;
   bool Dragging = false;
   bool Selected = false;

@@ -54,13 +54,14 @@
         <Documentation>The control points of the last update (rest and current position, role, upstream neighbour), for the 3D widget.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Bulge">
-        <Property name="SnapToCenterline" />
         <Property name="Exponent" />
         <Property name="Height" />
       </PropertyGroup>
-      <PropertyGroup label="Sphere of Influence" panel_widget="InteractiveSphere">
+      <PropertyGroup label="Sphere of Influence" panel_widget="vesselmorph_aneurysm_sphere">
         <Property function="Center" name="Center" />
         <Property function="Radius" name="Radius" />
+        <Property function="SnapToCenterline" name="SnapToCenterline" />
+        <Property function="ControlPoints" name="ControlPointInformation" />
       </PropertyGroup>
       <OutputPort name="Surface" index="0" />
       <OutputPort name="Centerlines" index="1" />

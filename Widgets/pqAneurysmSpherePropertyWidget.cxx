@@ -1,0 +1,89 @@
+#include "pqAneurysmSpherePropertyWidget.h"
+
+#include "pqApplicationCore.h"
+#include "pqPipelineSource.h"
+#include "pqProxy.h"
+#include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
+#include "vtkSMPropertyGroup.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+
+#include <QCheckBox>
+#include <QLayout>
+#include <QTimer>
+
+pqAneurysmSpherePropertyWidget::pqAneurysmSpherePropertyWidget(
+  vtkSMProxy* smproxy, vtkSMPropertyGroup* smgroup, QWidget* parentObject)
+  : Superclass(smproxy, smgroup, parentObject)
+  , CenterProperty(smgroup->GetProperty("Center"))
+  , SnapProperty(smgroup->GetProperty("SnapToCenterline"))
+  , ControlPointsProperty(smgroup->GetProperty("ControlPoints"))
+{
+  if (this->SnapProperty && this->layout())
+  {
+    auto* snap = new QCheckBox(tr("Snap To Centerline"), this);
+    snap->setObjectName("SnapToCenterline");
+    snap->setToolTip(tr("Centre the bulge on the centerline (fusiform); off for a saccular bulge near the wall."));
+    this->layout()->addWidget(snap);
+    this->addPropertyLink(snap, "checked", SIGNAL(toggled(bool)), this->SnapProperty);
+  }
+  this->connect(this, SIGNAL(endInteraction()), SLOT(snapAfterDrag()));
+  this->Source = pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(smproxy);
+  if (this->Source)
+  {
+    QObject::connect(this->Source.data(), QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this, [this]() {
+      this->ControlPoints.update(this->proxy(), this->ControlPointsProperty);
+      // Not while the pipeline reports its update: keeping the centre updates it again.
+      QTimer::singleShot(0, this, &pqAneurysmSpherePropertyWidget::keepOnCenterline);
+    });
+  }
+  this->ControlPoints.update(smproxy, this->ControlPointsProperty);
+}
+
+pqAneurysmSpherePropertyWidget::~pqAneurysmSpherePropertyWidget() = default;
+
+bool pqAneurysmSpherePropertyWidget::snaps() const
+{
+  return this->SnapProperty && this->CenterProperty && !this->ControlPoints.empty() &&
+    vtkSMPropertyHelper(this->SnapProperty).GetAsInt() != 0;
+}
+
+void pqAneurysmSpherePropertyWidget::snapAfterDrag()
+{
+  if (!this->snaps())
+  {
+    return;
+  }
+  vtkSMProxy* sphere = this->widgetProxy();
+  std::array<double, 3> center;
+  vtkSMPropertyHelper(sphere, "Center").Get(center.data(), 3);
+  const std::array<double, 3> snapped = this->ControlPoints.onCenterline(center);
+  vtkSMPropertyHelper(sphere, "Center").Set(snapped.data(), 3);
+  sphere->UpdateVTKObjects();
+  Q_EMIT this->changeAvailable();
+  this->render();
+}
+
+void pqAneurysmSpherePropertyWidget::keepOnCenterline()
+{
+  // A default or typed centre off the vessel: the tool used the nearest centerline point, so
+  // show (and keep) the sphere there.
+  if (!this->snaps() || !this->Source || this->Source->modifiedState() != pqProxy::UNMODIFIED)
+  {
+    return;
+  }
+  std::array<double, 3> center;
+  vtkSMPropertyHelper(this->CenterProperty).Get(center.data(), 3);
+  const std::array<double, 3> snapped = this->ControlPoints.onCenterline(center);
+  if (pqVesselMorphControlPoints::distance(center, snapped) < 1e-9)
+  {
+    return;
+  }
+  SCOPED_UNDO_EXCLUDE();
+  vtkSMPropertyHelper(this->CenterProperty).Set(snapped.data(), 3);
+  this->proxy()->UpdateVTKObjects();
+  this->Source->updatePipeline();
+  this->Source->setModifiedState(pqProxy::UNMODIFIED);
+  pqApplicationCore::instance()->render();
+}
