@@ -7,6 +7,6 @@ cd "$(dirname "$0")"
 export PV_PLUGIN_PATH="$PWD/build/lib/paraview-5.11/plugins/VesselMorph"
 rm -rf demo-output && mkdir -p demo-output  # no stale files from an earlier run
 VESSELMORPH_DEMO_OUTPUT="$PWD/demo-output" \
-  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --force-offscreen-rendering Examples/demo.py
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython --force-offscreen-rendering Examples/demo.py
 echo "Demo outputs in $PWD/demo-output:"
 ls -1 demo-output

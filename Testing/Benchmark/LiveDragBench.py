@@ -5,7 +5,7 @@ the updates per second they allow.
 A bench, not a test.
 
     PV_PLUGIN_PATH=build/lib/paraview-5.11/plugins/VesselMorph VESSELMORPH_SHARED_DATA=../shared/data \\
-        xvfb-run -a pvpython Testing/Benchmark/LiveDragBench.py [motions]
+        xvfb-run -a -s "-noreset" pvpython Testing/Benchmark/LiveDragBench.py [motions]
 """
 import os
 import statistics
