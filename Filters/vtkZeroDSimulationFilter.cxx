@@ -87,7 +87,7 @@ int vtkZeroDSimulationFilter::RequestData(
       std::ifstream file(this->InflowFile);
       if (!file)
       {
-        throw vesselmorph::zerod::InputError(std::string("cannot open the inflow file ") + this->InflowFile);
+        throw vesselmorph::InputError(std::string("cannot open the inflow file ") + this->InflowFile);
       }
       const auto waveform = vesselmorph::zerod::readFlowFile(file);
       options.inflowTimes = waveform.times;
@@ -108,7 +108,7 @@ int vtkZeroDSimulationFilter::RequestData(
       if (std::rename(partial.c_str(), target.c_str()) != 0)
       {
         std::remove(partial.c_str());
-        throw vesselmorph::zerod::InputError("cannot write the 0D model to " + target);
+        throw vesselmorph::InputError("cannot write the 0D model to " + target);
       }
     }
     this->UpdateProgress(0.3);

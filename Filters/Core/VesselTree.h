@@ -1,24 +1,17 @@
 #ifndef vesselmorph_VesselTree_h
 #define vesselmorph_VesselTree_h
 
+#include "InputError.h"
 #include "KdTree.h"
 
 #include <Eigen/Core>
 
 #include <cstdint>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 namespace vesselmorph
 {
-/** Error in the data handed to the vessel model (message says what and where). */
-class InputError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
-
 /**
  * @brief Centerlines as plain arrays: points, polylines (point-id chains) and
  * an optional radius per point (empty when the input has none).

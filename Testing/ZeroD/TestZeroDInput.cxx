@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 using namespace vesselmorph::zerod;
+using vesselmorph::InputError;
 using nlohmann::json;
 
 namespace

@@ -132,7 +132,7 @@ TEST(ZeroDModelBuilder, RejectsTreesWithoutRadius)
   {
     input.lines.push_back({ line[0], line[1] });
   }
-  EXPECT_THROW(buildFromTree(VesselTree::fromCenterlines(input), {}), vesselmorph::zerod::InputError);
+  EXPECT_THROW(buildFromTree(VesselTree::fromCenterlines(input), {}), vesselmorph::InputError);
 }
 
 TEST(ZeroDModelBuilder, FlowFiles)
@@ -147,14 +147,14 @@ TEST(ZeroDModelBuilder, FlowFiles)
     readFlowFile(words);
     FAIL() << "malformed line accepted";
   }
-  catch (const vesselmorph::zerod::InputError& e)
+  catch (const vesselmorph::InputError& e)
   {
     EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
   }
   std::istringstream backwards("0.0 1.0\n0.5 2.0\n0.4 1.0\n");
-  EXPECT_THROW(readFlowFile(backwards), vesselmorph::zerod::InputError);
+  EXPECT_THROW(readFlowFile(backwards), vesselmorph::InputError);
   std::istringstream single("0.0 1.0\n");
-  EXPECT_THROW(readFlowFile(single), vesselmorph::zerod::InputError);
+  EXPECT_THROW(readFlowFile(single), vesselmorph::InputError);
 }
 
 TEST(ZeroDModelBuilder, PhysiologicalWaveformHasTheRequestedMean)

@@ -19,6 +19,7 @@
 
 namespace fs = std::filesystem;
 using namespace vesselmorph::zerod;
+using vesselmorph::InputError;
 
 namespace
 {

@@ -10,6 +10,7 @@
 #include <functional>
 
 using namespace vesselmorph::zerod;
+using vesselmorph::InputError;
 using nlohmann::json;
 
 namespace

@@ -2,6 +2,8 @@
 // 0D hemodynamics model description, compatible with svZeroDSolver's JSON input.
 // Plain data: built by parseModel() from JSON or directly from C++ (model builder).
 
+#include "InputError.h"
+
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -11,13 +13,8 @@
 namespace vesselmorph::zerod
 {
 
-/// @brief Invalid model input: malformed JSON, missing or mistyped key, invalid value,
-/// inconsistent time series or connections. The message names the offending block/key.
-class InputError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
+// Invalid model input (malformed JSON, missing or mistyped key, invalid value, inconsistent
+// time series or connections) raises vesselmorph::InputError naming the offending block/key.
 
 /// @brief Valid svZeroDSolver input using a block or feature this solver does not implement.
 class UnsupportedFeatureError : public InputError
@@ -97,6 +94,14 @@ struct Junction
     std::vector<std::string> outlets);
 };
 
+/// @brief An open-loop coronary outlet: Ra – Ca – Ram – Cim(Pim) – Rv – Pv (cgs units).
+struct CoronaryValues
+{
+  double Ra = 0.0, Ca = 0.0, Ram = 0.0, Cim = 0.0, Rv = 0.0;
+  double Pim = 0.0; ///< intramyocardial pressure (constant)
+  double Pv = 0.0;  ///< venous pressure
+};
+
 /// @brief A boundary condition (FLOW, PRESSURE, RESISTANCE, RCR, CORONARY, ...).
 struct BoundaryCondition
 {
@@ -119,6 +124,8 @@ struct BoundaryCondition
     const std::string& name, double resistance, double distalPressure);
   static BoundaryCondition rcr(const std::string& name, double proximalResistance,
     double capacitance, double distalResistance, double distalPressure);
+  /// svZeroDSolver's CORONARY (Ra1, Ca, Ra2, Cc, Rv1, Pim, P_v).
+  static BoundaryCondition coronary(const std::string& name, const CoronaryValues& values);
 };
 
 /// @brief Chamber activation function (half_cosine, piecewise_cosine, two_hill).
