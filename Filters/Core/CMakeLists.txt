@@ -9,7 +9,8 @@ add_library(VesselMorphCore STATIC
   OrientedParticles.cxx
   Skinning.cxx
   Tortuosity.cxx
-  Parallel.cxx)
+  Parallel.cxx
+  FaceNames.cxx)
 target_include_directories(VesselMorphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)
 target_compile_options(VesselMorphCore PRIVATE -Wall -Wextra)

@@ -6,7 +6,8 @@ add_executable(TestZeroD
   TestZeroDOutput.cxx
   TestZeroDInput.cxx
   TestZeroDRobustness.cxx
-  TestZeroDModelBuilder.cxx)
+  TestZeroDModelBuilder.cxx
+  TestZeroDOutlets.cxx)
 target_link_libraries(TestZeroD PRIVATE VesselMorphZeroD GTest::gtest_main)
 target_compile_options(TestZeroD PRIVATE -Wall -Wextra)
 target_compile_definitions(TestZeroD PRIVATE

@@ -9,7 +9,8 @@ add_library(VesselMorphZeroD STATIC
   ZeroDSparseSystem.cxx
   ZeroDSolver.cxx
   ZeroDCsv.cxx
-  ZeroDModelBuilder.cxx)
+  ZeroDModelBuilder.cxx
+  ZeroDOutlets.cxx)
 target_include_directories(VesselMorphZeroD PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The model builder reads the vessel tree of VesselMorphCore.
 target_link_libraries(VesselMorphZeroD PUBLIC VesselMorphCore Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -79,6 +79,13 @@ BoundaryCondition BoundaryCondition::rcr(const std::string& name, double proxima
       { "Pd", distalPressure } });
 }
 
+BoundaryCondition BoundaryCondition::coronary(const std::string& name, const CoronaryValues& v)
+{
+  return makeBoundaryCondition(name, "CORONARY",
+    { { "Ra1", v.Ra }, { "Ca", v.Ca }, { "Ra2", v.Ram }, { "Cc", v.Cim }, { "Rv1", v.Rv },
+      { "Pim", v.Pim }, { "P_v", v.Pv } });
+}
+
 // ---------------------------------------------------------------------------------------------
 // Block type catalogue
 
@@ -143,7 +150,8 @@ const std::vector<BlockTypeSpec>& blockTypes()
     { "RESISTANCE", BlockCategory::BoundaryCondition,
       { required("R"), required("Pd", false) } },
     { "RCR", BlockCategory::BoundaryCondition,
-      { required("Rp"), required("C"), required("Rd"), optional("Pd", false) } },
+      { required("Rp"), required("C"), required("Rd"),
+        { "Pd", ParameterKind::Series, true, 0.0, false } } }, // Pd(t) as svZeroDSolver allows
     { "CORONARY", BlockCategory::BoundaryCondition,
       { required("Ra1"), required("Ra2"), positive("Rv1"), required("Ca"), positive("Cc"),
         series("Pim"), required("P_v", false), text("closed_loop_outlet", true) } },

@@ -227,38 +227,67 @@ BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
     model.junctions.push_back(Junction::normal("J_node" + std::to_string(n), inlets, outlets));
   }
   // Inlet and outlets.
-  built.inlet = "INFLOW";
+  auto endName = [&](int node, const std::string& fallback) {
+    const auto name = o.endNames.find(node);
+    return name == o.endNames.end() ? fallback : name->second;
+  };
   const auto& first = branchSegments[0];
   if (first.empty())
   {
     throw InputError("the inlet branch has zero length");
   }
+  built.inlet = endName(branches[0].startNode, "INFLOW");
   model.vessels[first.front()].inletBoundary = built.inlet;
   model.boundaryConditions.push_back(o.inflowTimes.empty()
       ? BoundaryCondition::steadyFlow(built.inlet, o.inflow)
       : BoundaryCondition::flow(built.inlet, o.inflowTimes, o.inflowValues));
-  double murray = 0.0; // sum of r^3 over the outlets
-  std::vector<std::pair<int, double>> outletRadius;
+  double murray = 0.0; // sum of r^3 over the outlets without a given condition
+  struct Outlet
+  {
+    int vessel, node;
+    double radius;
+  };
+  std::vector<Outlet> outlets;
   for (size_t b = 0; b < branches.size(); ++b)
   {
-    if (tree.nodes()[branches[b].endNode].isEnd() && !branchSegments[b].empty())
+    const int node = branches[b].endNode;
+    if (tree.nodes()[node].isEnd() && !branchSegments[b].empty())
     {
       const double r = tree.radius(static_cast<int>(b), branches[b].length()) * o.lengthScale;
-      outletRadius.push_back({ branchSegments[b].back(), r });
-      murray += r * r * r;
+      outlets.push_back({ branchSegments[b].back(), node, r });
+      murray += o.outletConditions.count(node) ? 0.0 : r * r * r;
     }
   }
-  for (const auto& [vessel, r] : outletRadius)
+  for (const auto& [node, bc] : o.outletConditions)
   {
-    // Parallel resistances R_i = R_total * sum(r^3) / r_i^3 add up to R_total.
-    const std::string name = "OUTLET_" + model.vessels[vessel].name;
-    model.vessels[vessel].outletBoundary = name;
-    const double resistance = o.totalResistance * murray / (r * r * r);
-    model.boundaryConditions.push_back(o.totalCompliance > 0.0
-        ? BoundaryCondition::rcr(name, 0.09 * resistance, o.totalCompliance * r * r * r / murray,
-            0.91 * resistance, o.distalPressure)
-        : BoundaryCondition::resistance(name, resistance, o.distalPressure));
+    if (std::none_of(outlets.begin(), outlets.end(), [&](const Outlet& outlet) { return outlet.node == node; }))
+    {
+      throw InputError("the boundary condition " + bc.name + " is given for tree node " + std::to_string(node) +
+        ", which is not an outlet");
+    }
+  }
+  for (const auto& outlet : outlets)
+  {
+    const std::string name = endName(outlet.node, "OUTLET_" + model.vessels[outlet.vessel].name);
+    model.vessels[outlet.vessel].outletBoundary = name;
+    const auto given = o.outletConditions.find(outlet.node);
+    if (given != o.outletConditions.end())
+    {
+      model.boundaryConditions.push_back(given->second);
+      model.boundaryConditions.back().name = name;
+    }
+    else
+    {
+      // Parallel resistances R_i = R_total * sum(r^3) / r_i^3 add up to R_total.
+      const double r3 = std::pow(outlet.radius, 3);
+      const double resistance = o.totalResistance * murray / r3;
+      model.boundaryConditions.push_back(o.totalCompliance > 0.0
+          ? BoundaryCondition::rcr(
+              name, 0.09 * resistance, o.totalCompliance * r3 / murray, 0.91 * resistance, o.distalPressure)
+          : BoundaryCondition::resistance(name, resistance, o.distalPressure));
+    }
     built.outlets.push_back(name);
+    built.outletNodes.push_back(outlet.node);
   }
   return built;
 }

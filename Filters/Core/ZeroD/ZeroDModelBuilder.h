@@ -6,6 +6,7 @@
 #include "VesselTree.h"
 
 #include <istream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct BuilderOptions
   /// Rd = 0.91 R_i, and the total compliance is shared in proportion to r_i^3 (Murray).
   double totalCompliance = 0.0;
   double distalPressure = 0.0;
+  /// Names of tree ends by tree node (their cap faces): the inlet's and outlets' boundary
+  /// conditions take them; unnamed ends are INFLOW and OUTLET_<vessel>.
+  std::map<int, std::string> endNames;
+  /// Boundary conditions of chosen outlets by tree node (RESISTANCE, RCR, CORONARY; renamed after
+  /// the end); the other outlets share the total resistance and compliance by Murray's law.
+  std::map<int, BoundaryCondition> outletConditions;
   int cardiacCycles = 1;
   int pointsPerCycle = 100;
 };
@@ -70,6 +77,7 @@ struct BuiltModel
   std::vector<Segment> segments;
   std::string inlet;                ///< inflow boundary-condition name
   std::vector<std::string> outlets; ///< outlet boundary-condition names, one per tree end
+  std::vector<int> outletNodes;     ///< the tree end of each outlet
 };
 
 /**
@@ -80,7 +88,9 @@ struct BuiltModel
  * one: the largest within one segment length around it); branches split where the area drops
  * below (1 - threshold) of the branch's median area, so a narrowing is a vessel
  * of its own; normal junctions at branch points; a FLOW inlet and RESISTANCE (or RCR) outlets
- * sharing the total resistance by Murray's law (R_i proportional to 1 / r_i^3). Throws InputError.
+ * sharing the total resistance by Murray's law (R_i proportional to 1 / r_i^3), except the
+ * outlets given a condition in options.outletConditions. Throws InputError (also for an outlet
+ * condition on a node that is not an outlet).
  */
 BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& options);
 }
