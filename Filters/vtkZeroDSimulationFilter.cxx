@@ -1,7 +1,9 @@
 #include "vtkZeroDSimulationFilter.h"
 
+#include "FaceNames.h"
 #include "ZeroDJson.h"
 #include "ZeroDModelBuilder.h"
+#include "ZeroDOutlets.h"
 #include "ZeroDSolver.h"
 #include "vtkVesselMorphConversion.h"
 
@@ -15,8 +17,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkZeroDSimulationFilter);
@@ -33,11 +38,35 @@ vtkDoubleArray* addColumn(vtkTable* table, const std::string& name, vtkIdType ro
   table->AddColumn(column);
   return column;
 }
+
+bool isSet(const char* text)
+{
+  return text && *text;
+}
+
+/** The outlets of a SimVascular boundary-condition file, messages prefixed with its path. */
+template <typename Read>
+std::vector<vesselmorph::zerod::BoundaryCondition> readOutletFile(const char* path, Read read)
+{
+  std::ifstream file(path);
+  if (!file)
+  {
+    throw vesselmorph::InputError(std::string("cannot open the boundary-condition file ") + path);
+  }
+  try
+  {
+    return read(file);
+  }
+  catch (const vesselmorph::InputError& e)
+  {
+    throw vesselmorph::InputError(std::string(path) + ": " + e.what());
+  }
+}
 }
 
 vtkZeroDSimulationFilter::vtkZeroDSimulationFilter()
 {
-  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MaximumInscribedSphereRadius");
@@ -47,12 +76,128 @@ vtkZeroDSimulationFilter::~vtkZeroDSimulationFilter()
 {
   this->SetInflowFile(nullptr);
   this->SetModelFileName(nullptr);
+  this->SetFaceNamesFile(nullptr);
+  this->SetRCRFile(nullptr);
+  this->SetResistanceFile(nullptr);
+  this->SetCoronaryOutlets(nullptr);
 }
 
-int vtkZeroDSimulationFilter::FillInputPortInformation(int, vtkInformation* info)
+int vtkZeroDSimulationFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
+}
+
+vesselmorph::VesselTree vtkZeroDSimulationFilter::ChooseOutlets(
+  const vesselmorph::CenterlineInput& centerlines, vtkPolyData* surface, vesselmorph::zerod::BuilderOptions& options)
+{
+  using vesselmorph::InputError;
+  namespace zerod = vesselmorph::zerod;
+  auto tree = vesselmorph::VesselTree::fromCenterlines(centerlines);
+  std::istringstream coronaryList(isSet(this->CoronaryOutlets) ? this->CoronaryOutlets : "");
+  const std::vector<std::string> coronaryNames{ std::istream_iterator<std::string>(coronaryList), {} };
+  const bool allCoronary = this->OutletType == CORONARY && coronaryNames.empty();
+  const bool files = isSet(this->RCRFile) || isSet(this->ResistanceFile);
+  const bool named = this->OutletType == FILES || (this->OutletType == CORONARY && !allCoronary);
+  if (this->OutletType == FILES && !files)
+  {
+    throw InputError("OutletType Files needs an RCRFile (rcrt.dat) or a ResistanceFile (resistance.dat)");
+  }
+  if (this->OutletType == CORONARY && !(this->CoronaryCim > 0.0 && this->CoronaryRv > 0.0))
+  {
+    throw InputError("coronary outlets need a positive CoronaryCim and CoronaryRv");
+  }
+  if (named && !isSet(this->FaceNamesFile))
+  {
+    throw InputError("outlets are chosen by their cap face names: set FaceNamesFile (.mdl or .facenames) and the "
+                     "Surface input with ModelFaceID");
+  }
+  std::map<int, vesselmorph::EndFace> caps;
+  vesselmorph::FaceNames names;
+  vesselmorph::SurfaceMesh mesh;
+  if (isSet(this->FaceNamesFile))
+  {
+    if (!surface)
+    {
+      throw InputError("the face names need the Surface input (with ModelFaceID) to find the cap of each centerline end");
+    }
+    names = vesselmorph::readFaceNames(this->FaceNamesFile);
+    mesh = vesselmorph::toSurfaceMesh(surface);
+    caps = vesselmorph::matchCapsToEnds(tree, mesh, names);
+  }
+  std::vector<zerod::BoundaryCondition> conditions;
+  if (named && isSet(this->RCRFile))
+  {
+    conditions = readOutletFile(this->RCRFile, zerod::readRcrtFile);
+  }
+  if (named && isSet(this->ResistanceFile))
+  {
+    const auto resistances = readOutletFile(this->ResistanceFile, zerod::readResistanceFile);
+    conditions.insert(conditions.end(), resistances.begin(), resistances.end());
+  }
+  for (size_t k = 0; this->OutletType == CORONARY && k < coronaryNames.size(); ++k)
+  {
+    conditions.push_back(zerod::BoundaryCondition::coronary(coronaryNames[k], this->CoronaryParameters()));
+  }
+  if (named && files)
+  {
+    // The one cap without an outlet condition is the inlet, wherever the centerlines start.
+    std::vector<std::pair<int, vesselmorph::EndFace>> free;
+    std::string freeNames;
+    for (const auto& [node, cap] : caps)
+    {
+      if (std::none_of(conditions.begin(), conditions.end(), [&](const auto& bc) { return bc.name == cap.name; }))
+      {
+        free.push_back({ node, cap });
+        freeNames += (freeNames.empty() ? "\"" : ", \"") + cap.name + "\"";
+      }
+    }
+    if (free.size() > 1)
+    {
+      throw InputError("the cap faces " + freeNames +
+        " have no outlet boundary condition in the files: only the inlet's cap may have none");
+    }
+    if (free.size() == 1 && free.front().first != tree.inletNode())
+    {
+      vesselmorph::TreeOptions rooted;
+      rooted.inlet = free.front().second.centroid;
+      tree = vesselmorph::VesselTree::fromCenterlines(centerlines, rooted);
+      caps = vesselmorph::matchCapsToEnds(tree, mesh, names);
+    }
+  }
+  for (const auto& [node, cap] : caps)
+  {
+    options.endNames[node] = cap.name;
+  }
+  if (named)
+  {
+    options.outletConditions = zerod::outletConditionsByEnd(tree, options.endNames, conditions, files);
+  }
+  for (size_t n = 0; allCoronary && n < tree.nodes().size(); ++n)
+  {
+    if (tree.nodes()[n].isEnd() && static_cast<int>(n) != tree.inletNode())
+    {
+      options.outletConditions[static_cast<int>(n)] = zerod::BoundaryCondition::coronary("", this->CoronaryParameters());
+    }
+  }
+  return tree;
+}
+
+vesselmorph::zerod::CoronaryValues vtkZeroDSimulationFilter::CoronaryParameters() const
+{
+  vesselmorph::zerod::CoronaryValues v;
+  v.Ra = this->CoronaryRa;
+  v.Ca = this->CoronaryCa;
+  v.Ram = this->CoronaryRam;
+  v.Cim = this->CoronaryCim;
+  v.Rv = this->CoronaryRv;
+  v.Pim = this->CoronaryPim;
+  v.Pv = this->CoronaryPv;
+  return v;
 }
 
 int vtkZeroDSimulationFilter::FillOutputPortInformation(int port, vtkInformation* info)
@@ -71,7 +216,6 @@ int vtkZeroDSimulationFilter::RequestData(
   {
     vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
     vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
-    const auto tree = vesselmorph::VesselTree::fromCenterlines(vesselmorph::toCenterlineInput(centerlines, radius));
     vesselmorph::zerod::BuilderOptions options;
     options.inflow = this->Inflow;
     options.totalResistance = this->TotalResistance;
@@ -82,7 +226,9 @@ int vtkZeroDSimulationFilter::RequestData(
     options.lengthScale = this->Units == MILLIMETRES ? 0.1 : 1.0;
     options.cardiacCycles = this->NumberOfCycles;
     options.pointsPerCycle = this->PointsPerCycle;
-    if (this->InflowFile && *this->InflowFile)
+    const auto tree = this->ChooseOutlets(
+      vesselmorph::toCenterlineInput(centerlines, radius), vtkPolyData::GetData(inputVector[1], 0), options);
+    if (isSet(this->InflowFile))
     {
       std::ifstream file(this->InflowFile);
       if (!file)
@@ -100,7 +246,7 @@ int vtkZeroDSimulationFilter::RequestData(
       options.inflowValues = waveform.flows;
     }
     const auto built = vesselmorph::zerod::buildFromTree(tree, options);
-    if (this->ModelFileName && *this->ModelFileName)
+    if (isSet(this->ModelFileName))
     {
       // Never leave a half-written file in place of a good one.
       const std::string target = this->ModelFileName, partial = target + ".partial";
@@ -210,4 +356,17 @@ void vtkZeroDSimulationFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Density: " << this->Density << "\n";
   os << indent << "Viscosity: " << this->Viscosity << "\n";
   os << indent << "Units: " << (this->Units == CENTIMETRES ? "cm" : "mm") << "\n";
+  os << indent << "FaceNamesFile: " << (this->FaceNamesFile ? this->FaceNamesFile : "(none)") << "\n";
+  const char* outletTypes[] = { "Murray", "Files", "Coronary" };
+  os << indent << "OutletType: " << outletTypes[this->OutletType] << "\n";
+  os << indent << "RCRFile: " << (this->RCRFile ? this->RCRFile : "(none)") << "\n";
+  os << indent << "ResistanceFile: " << (this->ResistanceFile ? this->ResistanceFile : "(none)") << "\n";
+  os << indent << "CoronaryOutlets: " << (this->CoronaryOutlets ? this->CoronaryOutlets : "(all)") << "\n";
+  os << indent << "CoronaryRa: " << this->CoronaryRa << "\n";
+  os << indent << "CoronaryCa: " << this->CoronaryCa << "\n";
+  os << indent << "CoronaryRam: " << this->CoronaryRam << "\n";
+  os << indent << "CoronaryCim: " << this->CoronaryCim << "\n";
+  os << indent << "CoronaryRv: " << this->CoronaryRv << "\n";
+  os << indent << "CoronaryPim: " << this->CoronaryPim << "\n";
+  os << indent << "CoronaryPv: " << this->CoronaryPv << "\n";
 }

@@ -591,10 +591,10 @@ VesselTree VesselTree::fromCenterlines(const CenterlineInput& input, const TreeO
 
 void VesselTree::finalize(const CenterlineInput& input, const TreeOptions& options)
 {
-  // Inlet: the branch end nearest to where the first input path starts.
+  // Inlet: the branch end nearest to the given point or to where the first input path starts.
   const auto& firstLine = *std::find_if(
     input.lines.begin(), input.lines.end(), [](const auto& line) { return line.size() >= 2; });
-  const Vec3 first = input.points[firstLine.front()];
+  const Vec3 first = options.inlet ? *options.inlet : input.points[firstLine.front()];
   double bestDistance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < Nodes.size(); ++i)
   {

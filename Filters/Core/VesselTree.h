@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace vesselmorph
@@ -41,6 +42,9 @@ struct TreeOptions
   double controlPointSpacing = 1.0;
   /** When > 0, the control-point spacing in world units (overrides the relative one). */
   double absoluteSpacing = 0.0;
+  /** When set, the inlet is the end nearest this point (e.g. the inlet cap's centre); otherwise
+   * the end nearest to where the first input path starts. */
+  std::optional<Vec3> inlet;
 };
 
 /** @brief A branch end: the inlet, an outlet or a junction of three or more branches. */

@@ -10,7 +10,8 @@ set(python_tests
   TestRenderMorphs
   TestTortuosity
   TestClientServer
-  TestZeroDSimulation)
+  TestZeroDSimulation
+  TestZeroDSimulationRealData)
 
 foreach (test IN LISTS python_tests)
   add_test(NAME "Python.${test}"

@@ -1,6 +1,7 @@
 // SimVascular face names and outlet files: parsers (exact messages), the geometric matching of
 // cap faces to centerline ends, and models built with the files' and coronary outlets.
 #include "FaceNames.h"
+#include "ZeroDJson.h"
 #include "ZeroDModelBuilder.h"
 #include "ZeroDOutlets.h"
 #include "ZeroDSolver.h"
@@ -8,6 +9,7 @@
 #include "IdealizedVessel.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -309,6 +311,29 @@ TEST(FaceNames, CapsMatchTheNearestEnds)
   EXPECT_EQ(unknown.at(e[2]).name, "right");
 }
 
+TEST(FaceNames, TreeRootedAtAChosenEnd)
+{
+  // The inlet can be any end, e.g. the cap that the outlet files leave without a condition.
+  const auto tree = bifurcation();
+  const Vec3 outlet = tree.nodes()[ends(tree)[2]].position;
+  VesselParameters p;
+  p.shape = VesselShape::Bifurcation;
+  p.radius = 0.5;
+  p.length = 5.0;
+  p.daughterLength = 4.0;
+  const auto c = idealizedCenterline(p);
+  CenterlineInput input{ c.points, {}, c.radius };
+  for (const auto& line : c.lines)
+  {
+    input.lines.push_back({ line[0], line[1] });
+  }
+  TreeOptions options;
+  options.inlet = outlet + Vec3(0.01, 0, 0);
+  const auto rooted = VesselTree::fromCenterlines(input, options);
+  EXPECT_NEAR((rooted.nodes()[rooted.inletNode()].position - outlet).norm(), 0.0, 1e-12);
+  EXPECT_EQ(rooted.numberOfEnds(), 3);
+}
+
 TEST(FaceNames, MatchingErrors)
 {
   const auto tree = bifurcation();
@@ -463,6 +488,26 @@ TEST(OutletFiles, BuiltModelUsesTheFilesValuesAndSplitsTheFlowByThem)
   // Steady flow: both daughters see the junction pressure.
   const int left = tree.nodes()[e[1]].branches.front(), right = tree.nodes()[e[2]].branches.front();
   checkSteadySplit(built, left, right, { { left, 100.0 + 900.0 }, { right, 3000.0 } }, 6.0);
+  // Saved as svZeroDSolver writes them: a constant Pd is a number; a varying one a series with t.
+  const auto saved = toJson(built.model);
+  for (const auto& bc : saved["boundary_conditions"])
+  {
+    if (bc["bc_name"] == "cap_left")
+    {
+      EXPECT_TRUE(bc["bc_values"]["Pd"].is_number()) << bc.dump();
+    }
+  }
+  options.outletConditions.at(e[1]).parameters["Pd"] = ParameterValue({ 0.0, 0.5, 1.0 }, { 0.0, 100.0, 0.0 });
+  const auto varying = buildFromTree(tree, options);
+  const auto reread = parseModel(toJson(varying.model));
+  for (const auto& bc : reread.boundaryConditions)
+  {
+    if (bc.name == "cap_left")
+    {
+      EXPECT_EQ(bc.parameters.at("Pd").times, (std::vector<double>{ 0.0, 0.5, 1.0 }));
+      EXPECT_EQ(bc.parameters.at("Pd").values, (std::vector<double>{ 0.0, 100.0, 0.0 }));
+    }
+  }
   // An outlet condition for a node that is no outlet.
   options.outletConditions = { { e[0], conditions[0] } };
   EXPECT_EQ(errorOf([&] { buildFromTree(tree, options); }),
@@ -497,6 +542,9 @@ TEST(OutletFiles, CoronaryOutletsTakeRaPlusRamPlusRvInSteadyFlow)
   EXPECT_DOUBLE_EQ(value(*bc, "Ra2"), 600.0);
   EXPECT_DOUBLE_EQ(value(*bc, "Rv1"), 200.0);
   EXPECT_DOUBLE_EQ(value(*bc, "Cc"), 1e-4);
+  // svZeroDSolver reads Pim as a series: the constant spans the cycle.
+  EXPECT_EQ(bc->parameters.at("Pim").times, (std::vector<double>{ 0.0, 1.0 }));
+  EXPECT_EQ(bc->parameters.at("Pim").values, (std::vector<double>{ 5000.0, 5000.0 }));
   const int left = tree.nodes()[e[1]].branches.front(), right = tree.nodes()[e[2]].branches.front();
   checkSteadySplit(built, left, right, { { left, 400.0 + 600.0 + 200.0 }, { right, 500.0 } }, 6.0);
 }

@@ -632,7 +632,11 @@ json parametersToJson(const ParameterMap& parameters, const BlockTypeSpec& spec)
   for (const auto& [key, value] : parameters)
   {
     const ParameterSpec* parameter = spec.find(key);
-    const bool array = parameter && parameter->kind != ParameterKind::Scalar;
+    // An optional series given as a constant (RCR's Pd) is a plain number, as svZeroDSolver writes it.
+    const bool constant = !value.isTimeSeries() && value.values.size() == 1;
+    const bool array = parameter &&
+      (parameter->kind == ParameterKind::List ||
+        (parameter->kind == ParameterKind::Series && !(parameter->optional && constant)));
     if (array)
     {
       values[key] = value.values;

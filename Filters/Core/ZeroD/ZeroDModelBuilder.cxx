@@ -273,8 +273,17 @@ BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
     const auto given = o.outletConditions.find(outlet.node);
     if (given != o.outletConditions.end())
     {
-      model.boundaryConditions.push_back(given->second);
-      model.boundaryConditions.back().name = name;
+      BoundaryCondition bc = given->second;
+      bc.name = name;
+      auto pim = bc.parameters.find("Pim");
+      if (bc.type == "CORONARY" && pim != bc.parameters.end() && !pim->second.isTimeSeries())
+      {
+        // svZeroDSolver reads Pim as a time series only: a constant one spans the cycle.
+        const double period = o.inflowTimes.empty() ? 1.0 : o.inflowTimes.back() - o.inflowTimes.front();
+        const double value = pim->second.values.at(0);
+        pim->second = ParameterValue({ 0.0, period }, { value, value });
+      }
+      model.boundaryConditions.push_back(bc);
     }
     else
     {
