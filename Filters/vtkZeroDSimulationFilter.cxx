@@ -148,12 +148,13 @@ vesselmorph::VesselTree vtkZeroDSimulationFilter::ChooseOutlets(
     // The one cap without an outlet condition is the inlet, wherever the centerlines start.
     std::vector<std::pair<int, vesselmorph::EndFace>> free;
     std::string freeNames;
-    for (const auto& [node, cap] : caps)
+    for (const auto& cap : caps)
     {
-      if (std::none_of(conditions.begin(), conditions.end(), [&](const auto& bc) { return bc.name == cap.name; }))
+      const std::string& name = cap.second.name;
+      if (std::none_of(conditions.begin(), conditions.end(), [&](const auto& bc) { return bc.name == name; }))
       {
-        free.push_back({ node, cap });
-        freeNames += (freeNames.empty() ? "\"" : ", \"") + cap.name + "\"";
+        free.push_back(cap);
+        freeNames += (freeNames.empty() ? "\"" : ", \"") + name + "\"";
       }
     }
     if (free.size() > 1)

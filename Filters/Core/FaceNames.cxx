@@ -42,7 +42,8 @@ bool parseInteger(const std::string& s, int& value)
 }
 
 /** Adds a face after the checks both file kinds share; `where` names the file and line. */
-void addFace(FaceNames& faces, int id, const FaceName& face, const std::string& where)
+void addFace(FaceNames& faces, std::map<std::string, int>& idOfName, int id, const FaceName& face,
+  const std::string& where)
 {
   if (face.name.empty())
   {
@@ -58,13 +59,11 @@ void addFace(FaceNames& faces, int id, const FaceName& face, const std::string& 
     throw InputError(where + ": face id " + std::to_string(id) + " is named twice (\"" + faces[id].name + "\" and \"" +
       face.name + "\")");
   }
-  for (const auto& [other, named] : faces)
+  const auto named = idOfName.emplace(face.name, id);
+  if (!named.second)
   {
-    if (named.name == face.name)
-    {
-      throw InputError(where + ": faces " + std::to_string(other) + " and " + std::to_string(id) +
-        " have the same name \"" + face.name + "\"");
-    }
+    throw InputError(where + ": faces " + std::to_string(named.first->second) + " and " + std::to_string(id) +
+      " have the same name \"" + face.name + "\"");
   }
   faces[id] = face;
 }
@@ -132,10 +131,16 @@ std::string format(const Vec3& p)
 FaceNames readModelFaceNames(std::istream& in)
 {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Line numbers counted on from the previous tag (tags come in increasing order).
+  size_t counted = 0;
+  long line = 1;
   auto where = [&](size_t offset) {
-    return "model file line " + std::to_string(1 + std::count(text.begin(), text.begin() + offset, '\n'));
+    line += std::count(text.begin() + counted, text.begin() + offset, '\n');
+    counted = offset;
+    return "model file line " + std::to_string(line);
   };
   FaceNames faces;
+  std::map<std::string, int> idOfName;
   for (size_t pos = text.find('<'); pos != std::string::npos; pos = text.find('<', pos + 1))
   {
     if (text.compare(pos, 4, "<!--") == 0)
@@ -149,11 +154,12 @@ FaceNames readModelFaceNames(std::istream& in)
       continue;
     }
     const auto nameEnd = std::min(text.find_first_of(" \t\r\n/>", pos + 1), text.size());
-    if (text.compare(pos + 1, nameEnd - pos - 1, "face") != 0 || nameEnd - pos - 1 != 4)
+    if (text.compare(pos + 1, nameEnd - pos - 1, "face") != 0)
     {
       continue;
     }
     // Attributes up to the end of the tag: name = "value" or name = 'value'.
+    const std::string at = where(pos);
     std::map<std::string, std::string> attributes;
     size_t i = nameEnd;
     while (true)
@@ -161,7 +167,7 @@ FaceNames readModelFaceNames(std::istream& in)
       i = text.find_first_not_of(Space, i);
       if (i == std::string::npos)
       {
-        throw InputError(where(pos) + ": unterminated <face> tag");
+        throw InputError(at + ": unterminated <face> tag");
       }
       if (text[i] == '>' || text.compare(i, 2, "/>") == 0)
       {
@@ -174,24 +180,24 @@ FaceNames readModelFaceNames(std::istream& in)
                                                                            : text.find_first_not_of(Space, equals + 1);
       if (quote == std::string::npos || (text[quote] != '"' && text[quote] != '\''))
       {
-        throw InputError(where(i) + ": attribute \"" + key + "\" of <face> needs a quoted value");
+        throw InputError(at + ": attribute \"" + key + "\" of <face> needs a quoted value");
       }
       const auto close = text.find(text[quote], quote + 1);
       if (close == std::string::npos)
       {
-        throw InputError(where(i) + ": unterminated value of attribute \"" + key + "\"");
+        throw InputError(at + ": unterminated value of attribute \"" + key + "\"");
       }
-      attributes[key] = decodeEntities(text.substr(quote + 1, close - quote - 1), where(i));
+      attributes[key] = decodeEntities(text.substr(quote + 1, close - quote - 1), at);
       i = close + 1;
     }
     int id = 0;
     if (!attributes.count("id") || !parseInteger(trim(attributes["id"]), id))
     {
-      throw InputError(where(pos) + ": <face> needs an integer id (found \"" + attributes["id"] + "\")");
+      throw InputError(at + ": <face> needs an integer id (found \"" + attributes["id"] + "\")");
     }
     if (!attributes.count("name"))
     {
-      throw InputError(where(pos) + ": <face id=\"" + std::to_string(id) + "\"> has no name");
+      throw InputError(at + ": <face id=\"" + std::to_string(id) + "\"> has no name");
     }
     FaceName face{ attributes["name"], FaceType::Unknown };
     const std::string type = attributes["type"];
@@ -201,9 +207,10 @@ FaceNames readModelFaceNames(std::istream& in)
     }
     else if (!type.empty())
     {
-      throw InputError(where(pos) + ": face \"" + face.name + "\" has type \"" + type + "\" (wall or cap expected)");
+      throw InputError(at + ": face \"" + face.name + "\" has type \"" + type + "\" (wall or cap expected)");
     }
-    addFace(faces, id, face, where(pos));
+    addFace(faces, idOfName, id, face, at);
+    pos = i;
   }
   if (faces.empty())
   {
@@ -215,6 +222,7 @@ FaceNames readModelFaceNames(std::istream& in)
 FaceNames readFaceNamesFile(std::istream& in)
 {
   FaceNames faces;
+  std::map<std::string, int> idOfName;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number)
   {
@@ -255,7 +263,7 @@ FaceNames readFaceNamesFile(std::istream& in)
     {
       face.type = FaceType::Cap;
     }
-    addFace(faces, id, face, where);
+    addFace(faces, idOfName, id, face, where);
   }
   if (faces.empty())
   {

@@ -258,12 +258,12 @@ BuiltModel buildFromTree(const VesselTree& tree, const BuilderOptions& o)
       murray += o.outletConditions.count(node) ? 0.0 : r * r * r;
     }
   }
-  for (const auto& [node, bc] : o.outletConditions)
+  for (const auto& given : o.outletConditions)
   {
-    if (std::none_of(outlets.begin(), outlets.end(), [&](const Outlet& outlet) { return outlet.node == node; }))
+    if (std::none_of(outlets.begin(), outlets.end(), [&](const Outlet& outlet) { return outlet.node == given.first; }))
     {
-      throw InputError("the boundary condition " + bc.name + " is given for tree node " + std::to_string(node) +
-        ", which is not an outlet");
+      throw InputError("the boundary condition " + given.second.name + " is given for tree node " +
+        std::to_string(given.first) + ", which is not an outlet");
     }
   }
   for (const auto& outlet : outlets)
