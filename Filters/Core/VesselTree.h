@@ -1,24 +1,18 @@
 #ifndef vesselmorph_VesselTree_h
 #define vesselmorph_VesselTree_h
 
+#include "InputError.h"
 #include "KdTree.h"
 
 #include <Eigen/Core>
 
 #include <cstdint>
 #include <limits>
-#include <stdexcept>
+#include <optional>
 #include <vector>
 
 namespace vesselmorph
 {
-/** Error in the data handed to the vessel model (message says what and where). */
-class InputError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
-
 /**
  * @brief Centerlines as plain arrays: points, polylines (point-id chains) and
  * an optional radius per point (empty when the input has none).
@@ -48,6 +42,9 @@ struct TreeOptions
   double controlPointSpacing = 1.0;
   /** When > 0, the control-point spacing in world units (overrides the relative one). */
   double absoluteSpacing = 0.0;
+  /** When set, the inlet is the end nearest this point (e.g. the inlet cap's centre); otherwise
+   * the end nearest to where the first input path starts. */
+  std::optional<Vec3> inlet;
 };
 
 /** @brief A branch end: the inlet, an outlet or a junction of three or more branches. */
