@@ -5,6 +5,7 @@ set(classes
   vtkVesselMorphFilter
   vtkZeroDModelReader
   vtkZeroDSimulationFilter
+  vtkSimVascularCenterlinesFilter
   vtkIdealizedVesselSource
   vtkVesselModelFilter
   vtkReparseSafeXMLDataParser

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace vesselmorph
@@ -87,6 +88,21 @@ CenterlineInput toCenterlineInput(vtkDataSet* centerlines, vtkDataArray* radius)
   if (input.lines.empty())
   {
     throw InputError("the centerlines have no line or polyline cells");
+  }
+  // SimVascular's lines need not start at the inlet: there, BranchId 0 starts at Path 0.
+  vtkDataArray* branchId = centerlines->GetPointData()->GetArray("BranchId");
+  vtkDataArray* path = centerlines->GetPointData()->GetArray("Path");
+  if (branchId && path && branchId->GetNumberOfComponents() == 1 && path->GetNumberOfComponents() == 1)
+  {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (branchId->GetComponent(i, 0) == 0 && path->GetComponent(i, 0) < lowest)
+      {
+        lowest = path->GetComponent(i, 0);
+        input.inlet = i;
+      }
+    }
   }
   if (radius)
   {

@@ -31,7 +31,10 @@ void useVtkSMPTools();
  */
 vtkDataArray* findRadiusArray(vtkDataSet* centerlines, const char* preferred);
 
-/** Points, line/polyline cells (of a vtkPolyData or vtkUnstructuredGrid) and radii. Throws InputError. */
+/**
+ * Points, line/polyline cells (of a vtkPolyData or vtkUnstructuredGrid), radii, and the inlet of
+ * SimVascular-style centerlines (the point of BranchId 0 with the smallest Path). Throws InputError.
+ */
 CenterlineInput toCenterlineInput(vtkDataSet* centerlines, vtkDataArray* radius);
 
 /**

@@ -45,6 +45,7 @@ paraview_add_plugin(VesselMorph
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ReparseSafeXMLReaders.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/IdealizedVessel.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VesselModel.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SimVascularCenterlines.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Stenosis.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Aneurysm.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Tortuosity.xml"

@@ -4,6 +4,7 @@ add_library(VesselMorphCore STATIC
   VesselTree.cxx
   SurfaceBinding.cxx
   IdealizedVessel.cxx
+  SimVascularCenterlines.cxx
   MeshTopology.cxx
   LumenMorphs.cxx
   OrientedParticles.cxx

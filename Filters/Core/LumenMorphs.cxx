@@ -257,6 +257,9 @@ struct Section
 {
   double area = 0.0;
   double nearest = Infinity;
+  Vec3 gap = Vec3::Zero(); // sum of the oriented segments: zero when they close up
+  double perimeter = 0.0;
+  bool closed() const { return perimeter > 0.0 && gap.norm() <= 1e-6 * perimeter; }
 };
 
 Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
@@ -295,6 +298,8 @@ Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle
     }
     section.area += 0.5 * (crossing[0] - c).cross(crossing[1] - c).dot(n);
     const Vec3 ab = crossing[1] - crossing[0];
+    section.gap += ab;
+    section.perimeter += ab.norm();
     const double u = ab.squaredNorm() > 0.0 ? std::clamp((c - crossing[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
     section.nearest = std::min(section.nearest, (crossing[0] + u * ab - c).norm());
   }
@@ -396,5 +401,27 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
     }
   });
   return changes;
+}
+
+std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& index, const SurfaceMesh& mesh,
+  const std::vector<TreePoint>& where)
+{
+  std::vector<double> areas(where.size(), std::numeric_limits<double>::quiet_NaN());
+  parallelFor(where.size(), [&](size_t first, size_t last) {
+    std::vector<int> selected;
+    for (size_t k = first; k < last; ++k)
+    {
+      const auto& loc = where[k];
+      const double r = tree.radius(loc.branch, loc.s);
+      index.triangles(loc.branch, loc.s, 0.5 * r, selected);
+      const Section section = planeSection(mesh.points, mesh.triangles, selected,
+        tree.position(loc.branch, loc.s), tree.tangent(loc.branch, loc.s));
+      if (section.closed() && section.area != 0.0)
+      {
+        areas[k] = std::abs(section.area); // negative on inward-facing surfaces
+      }
+    }
+  });
+  return areas;
 }
 }

@@ -97,6 +97,18 @@ struct Hit
   Vec3 point = Vec3::Zero();
 };
 
+/** The given inlet point, else where the first path starts (VMTK's paths all start at the inlet). */
+Vec3 inletPosition(const CenterlineInput& input)
+{
+  if (input.inlet >= 0)
+  {
+    return input.points[input.inlet];
+  }
+  const auto& firstLine =
+    *std::find_if(input.lines.begin(), input.lines.end(), [](const auto& line) { return line.size() >= 2; });
+  return input.points[firstLine.front()];
+}
+
 /**
  * Builds the tree: decomposes the input polylines into chains, then merges the
  * chains one at a time (longest first), keeping only the parts that leave the
@@ -117,9 +129,7 @@ public:
     DefaultTolerance = defaultTolerance(chains);
     // Merge the chain at the inlet first, then always the chain nearest to the tree built so
     // far (the longest among equals), so pieces separated by small gaps still join up.
-    const auto& firstLine = *std::find_if(
-      Input.lines.begin(), Input.lines.end(), [](const auto& line) { return line.size() >= 2; });
-    const Vec3 inlet = Input.points[firstLine.front()];
+    const Vec3 inlet = inletPosition(Input);
     std::vector<double> lengths;
     for (const auto& chain : chains)
     {
@@ -538,6 +548,10 @@ void validate(const CenterlineInput& input)
     }
   }
   const auto n = static_cast<std::int64_t>(input.points.size());
+  if (input.inlet < -1 || input.inlet >= n)
+  {
+    throw InputError("centerline inlet point " + std::to_string(input.inlet) + " of " + std::to_string(n));
+  }
   for (const auto& line : input.lines)
   {
     for (auto id : line)
@@ -592,9 +606,7 @@ VesselTree VesselTree::fromCenterlines(const CenterlineInput& input, const TreeO
 void VesselTree::finalize(const CenterlineInput& input, const TreeOptions& options)
 {
   // Inlet: the branch end nearest to where the first input path starts.
-  const auto& firstLine = *std::find_if(
-    input.lines.begin(), input.lines.end(), [](const auto& line) { return line.size() >= 2; });
-  const Vec3 first = input.points[firstLine.front()];
+  const Vec3 first = inletPosition(input);
   double bestDistance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < Nodes.size(); ++i)
   {

@@ -20,14 +20,16 @@ public:
 };
 
 /**
- * @brief Centerlines as plain arrays: points, polylines (point-id chains) and
- * an optional radius per point (empty when the input has none).
+ * @brief Centerlines as plain arrays: points, polylines (point-id chains),
+ * an optional radius per point (empty when the input has none) and the inlet point.
  */
 struct CenterlineInput
 {
   std::vector<Vec3> points;
   std::vector<std::vector<std::int64_t>> lines;
   std::vector<double> radius;
+  /** The point at the inlet when the data say so (SimVascular's Path 0 of BranchId 0); -1: the first line's start. */
+  std::int64_t inlet = -1;
 };
 
 /** @brief A place on the tree: branch, arc length along it, the point, its distance to a query. */

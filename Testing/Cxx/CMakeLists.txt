@@ -2,7 +2,8 @@ add_executable(TestVesselMorphCore
   TestVesselTree.cxx
   TestSurfaceBinding.cxx
   TestLumenMorphs.cxx
-  TestTortuosity.cxx)
+  TestTortuosity.cxx
+  TestSimVascularCenterlines.cxx)
 target_link_libraries(TestVesselMorphCore PRIVATE VesselMorphCore GTest::gtest_main)
 gtest_discover_tests(TestVesselMorphCore TEST_PREFIX "Core.")
 
