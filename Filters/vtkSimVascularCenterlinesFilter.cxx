@@ -29,7 +29,7 @@ vtkStandardNewMacro(vtkSimVascularCenterlinesFilter);
 namespace
 {
 constexpr const char* Computed[] = { "BranchId", "BifurcationId", "Path", "CenterlineId", "GlobalNodeId",
-  "MaximumInscribedSphereRadius", "CenterlineSectionArea" };
+  "MaximumInscribedSphereRadius", "CenterlineSectionArea", "CenterlineSectionClosed" };
 
 template <class ArrayT>
 ArrayT* addArray(vtkPolyData* data, const char* name, vtkIdType tuples, int components = 1)
@@ -211,6 +211,7 @@ int vtkSimVascularCenterlinesFilter::RequestData(
     auto* globalNodeId = addArray<vtkIntArray>(output, "GlobalNodeId", n);
     auto* radiusOut = addArray<vtkDoubleArray>(output, "MaximumInscribedSphereRadius", n);
     auto* areaOut = addArray<vtkDoubleArray>(output, "CenterlineSectionArea", n);
+    auto* closed = addArray<vtkIntArray>(output, "CenterlineSectionClosed", n);
     for (vtkIdType i = 0; i < n; ++i)
     {
       branchId->SetValue(i, converted.branchId[i]);
@@ -224,6 +225,7 @@ int vtkSimVascularCenterlinesFilter::RequestData(
       const double r = converted.radius[i];
       radiusOut->SetValue(i, r);
       areaOut->SetValue(i, std::isfinite(area[i]) ? area[i] : 3.14159265358979323846 * r * r);
+      closed->SetValue(i, std::isfinite(area[i]));
     }
   }
   catch (const vesselmorph::InputError& e)

@@ -15,8 +15,9 @@
  * model merges them), with the point arrays BranchId (-1 inside junction regions), BifurcationId
  * (-1 inside branches), Path (arc length from the start of the point's branch or junction region),
  * CenterlineId (one 0/1 component per inlet-to-outlet path, in the input's order of outlets),
- * GlobalNodeId, MaximumInscribedSphereRadius and CenterlineSectionArea (the plane section of the
- * surface normal to the centerline when a surface is given and the section closes, else pi r^2).
+ * GlobalNodeId, MaximumInscribedSphereRadius, CenterlineSectionArea (the plane section of the
+ * surface normal to the centerline when a surface is given and the section closes, else pi r^2)
+ * and CenterlineSectionClosed (1 where the area was measured).
  * A junction region covers, on each branch meeting there, the stretch that still lies inside
  * the lumen of another branch meeting there. The input's other point arrays are carried over from
  * the nearest input point on the same branch; its cell arrays describe cells that no longer exist

@@ -10,8 +10,8 @@
         radius when the centerlines have none. Output: one tree of two-point lines, every place once,
         with BranchId (-1 inside junction regions), BifurcationId (-1 inside branches), Path (arc
         length from the start of each branch or junction region), CenterlineId (one 0/1 component
-        per inlet-to-outlet path, in the input's order), GlobalNodeId, MaximumInscribedSphereRadius
-        and CenterlineSectionArea. A junction region covers, on each branch meeting there, the
+        per inlet-to-outlet path, in the input's order), GlobalNodeId, MaximumInscribedSphereRadius,
+        CenterlineSectionArea and CenterlineSectionClosed (1 where the area was measured). A junction region covers, on each branch meeting there, the
         stretch still inside the lumen of another branch meeting there. The input's other point
         arrays are kept (from the nearest input point on the same branch); its cell arrays are
         dropped. Every VesselMorph tool and the 0D model accept the result.

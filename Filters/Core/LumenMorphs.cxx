@@ -252,6 +252,13 @@ int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after)
 
 namespace
 {
+/**
+ * The triangles a section plane can cut span its place along the branch, give or take this
+ * fraction of the radius: the plane's normal is the smoothed tangent, while vertices project
+ * onto the polyline's segments (and real meshes have triangles much longer than the point spacing).
+ */
+constexpr double SectionMargin = 0.5;
+
 /** Area and nearest wall distance of a plane section through c (normal n) of some triangles. */
 struct Section
 {
@@ -387,9 +394,7 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
       {
         continue;
       }
-      // A point of the normal plane projects onto the centerline at this very place (for curvature
-      // radii above the lumen radius), so a triangle the plane cuts spans it; the margin is for rounding.
-      index.triangles(loc.branch, loc.s, 1e-3 * r, selected);
+      index.triangles(loc.branch, loc.s, SectionMargin * r, selected);
       const Vec3 c = tree.position(loc.branch, loc.s);
       const Vec3 n = tree.tangent(loc.branch, loc.s);
       const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);
@@ -413,7 +418,7 @@ std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& ind
     {
       const auto& loc = where[k];
       const double r = tree.radius(loc.branch, loc.s);
-      index.triangles(loc.branch, loc.s, 0.5 * r, selected);
+      index.triangles(loc.branch, loc.s, SectionMargin * r, selected);
       const Section section = planeSection(mesh.points, mesh.triangles, selected,
         tree.position(loc.branch, loc.s), tree.tangent(loc.branch, loc.s));
       if (section.closed() && section.area != 0.0)

@@ -110,6 +110,14 @@ private:
 };
 
 /**
+ * Lumen area at tree places: the plane section normal to the centerline of the wall triangles of
+ * the place's branch that span it; NaN where that section is not closed (inside junctions, where
+ * the wall belongs to several branches, or past the ends).
+ */
+std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& index, const SurfaceMesh& mesh,
+  const std::vector<TreePoint>& where);
+
+/**
  * @brief How the lumen changed at each centerline point: the ratios of the plane section normal
  * to the centerline (cut from the wall triangles of the same branch that span that place)
  * after and before.
@@ -119,14 +127,6 @@ struct SectionChange
   double radiusScale = 1.0; // nearest wall distance in the section
   double areaScale = 1.0;   // section area
 };
-/**
- * Lumen area at tree places: the plane section normal to the centerline of the wall triangles of
- * the place's branch that span it; NaN where that section is not closed (inside junctions, where
- * the wall belongs to several branches, or past the ends).
- */
-std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& index, const SurfaceMesh& mesh,
-  const std::vector<TreePoint>& where);
-
 std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
   const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
   const std::vector<Vec3>& after);

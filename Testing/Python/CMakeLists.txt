@@ -4,6 +4,7 @@ set(python_tests
   TestReparseSafeReaders
   TestIdealizedVessel
   TestVesselModelRealData
+  TestSimVascularCenterlines
   TestRenderIdealizedVessel
   TestStenosis
   TestAneurysm
