@@ -33,6 +33,9 @@ if (VESSELMORPH_BUILD_PLUGIN)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
   set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
   set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  # Surface checks (CGAL) and tetrahedral meshing (TetGen), plain C++: used by VesselMorph::Meshing
+  # and by the shape tools' quality check in VesselMorph::Filters.
+  add_subdirectory(Filters/Meshing/Core)
   paraview_plugin_scan(
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
     PROVIDES_PLUGINS  plugins

@@ -16,7 +16,7 @@ vtk_module_add_module(VesselMorph::Filters
   CLASSES ${classes}
   SOURCES vtkVesselMorphConversion.cxx
   PRIVATE_HEADERS vtkVesselMorphConversion.h vtkVesselMorphModel.h)
-vtk_module_link(VesselMorph::Filters PRIVATE VesselMorphCore VesselMorphZeroD)
+vtk_module_link(VesselMorph::Filters PRIVATE VesselMorphCore VesselMorphZeroD VesselMorphMeshingCore)
 
 # Debian's libexpat 2.5.0 backports reparse deferral together with the call that turns it off.
 include(CheckSymbolExists)

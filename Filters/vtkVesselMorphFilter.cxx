@@ -125,6 +125,39 @@ void rotateDirectionArrays(vtkPointData* pd, const std::vector<Eigen::Matrix3d>&
   }
 }
 
+std::vector<vesselmorph::meshing::Point> plainPoints(const std::vector<Eigen::Vector3d>& points)
+{
+  std::vector<vesselmorph::meshing::Point> plain(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    plain[i] = { points[i].x(), points[i].y(), points[i].z() };
+  }
+  return plain;
+}
+
+/** The smallest angle (degrees) of the triangles with a vertex that moved, before and after. */
+std::pair<double, double> movedTrianglesAngle(
+  const vesselmorph::SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& after)
+{
+  double before = 180.0, now = 180.0;
+  for (const auto& tri : mesh.triangles)
+  {
+    if (std::none_of(tri.begin(), tri.end(), [&](std::int64_t v) { return after[v] != mesh.points[v]; }))
+    {
+      continue;
+    }
+    auto smallest = [&](const std::vector<Eigen::Vector3d>& p) {
+      const auto& a = p[tri[0]];
+      const auto& b = p[tri[1]];
+      const auto& c = p[tri[2]];
+      return vesselmorph::meshing::smallestAngle({ a.x(), a.y(), a.z() }, { b.x(), b.y(), b.z() }, { c.x(), c.y(), c.z() });
+    };
+    before = std::min(before, smallest(mesh.points));
+    now = std::min(now, smallest(after)); // NaN (a collapsed edge) leaves it; degenerate triangles are counted
+  }
+  return { before, now };
+}
+
 /** A copy of `like` (or a new double array named `name`) with value(i) per point. */
 template <class Value>
 vtkSmartPointer<vtkDataArray> scalarArray(vtkDataArray* like, const char* name, vtkIdType n, Value value)
@@ -299,6 +332,20 @@ int vtkVesselMorphFilter::RequestData(
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
                       << this->FoldingAdvice() << ".");
     }
+    if (this->CheckQuality)
+    {
+      if (!this->Model->InputQuality)
+      {
+        this->Model->InputQuality = vesselmorph::meshing::measureSurface(plainPoints(model.Mesh.points), model.Mesh.triangles);
+      }
+      const auto [angleBefore, angleAfter] = movedTrianglesAngle(model.Mesh, points);
+      const std::string worse = vesselmorph::meshing::describeDegradation(*this->Model->InputQuality,
+        vesselmorph::meshing::measureSurface(plainPoints(points), model.Mesh.triangles), angleBefore, angleAfter);
+      if (!worse.empty())
+      {
+        vtkWarningMacro(<< "Quality check: " << worse << ": " << this->FoldingAdvice() << ".");
+      }
+    }
 
     output->ShallowCopy(surface);
     vtkNew<vtkPoints> moved;
@@ -420,6 +467,7 @@ void vtkVesselMorphFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ControlPointSpacing: " << this->ControlPointSpacing << "\n";
+  os << indent << "CheckQuality: " << this->CheckQuality << "\n";
   os << indent << "Model: " << (this->Model ? "built" : "none") << "\n";
   os << indent << "ControlPointInformation: " << this->ControlPointInformation->GetNumberOfTuples()
      << " control points\n";

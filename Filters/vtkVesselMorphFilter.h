@@ -65,6 +65,20 @@ public:
   vtkGetMacro(ControlPointSpacing, double);
   ///@}
 
+  ///@{
+  /**
+   * Check the morphed surface as VesselQuality does (self-intersections with CGAL, degenerate
+   * triangles) and the smallest angle of the moved triangles, and warn, naming the parameter to
+   * change, when the surface now intersects itself more, has more degenerate triangles, or that
+   * angle fell below half of what it was. Off by default: the check costs about as much as building the vessel model
+   * (0.3 s for 15k triangles), many times a morph update. (Triangles that turn inside out are
+   * always reported.)
+   */
+  vtkSetMacro(CheckQuality, bool);
+  vtkGetMacro(CheckQuality, bool);
+  vtkBooleanMacro(CheckQuality, bool);
+  ///@}
+
 protected:
   vtkVesselMorphFilter();
   ~vtkVesselMorphFilter() override;
@@ -81,6 +95,7 @@ protected:
   virtual std::string FoldingAdvice() const = 0;
 
   double ControlPointSpacing = 1.0;
+  bool CheckQuality = false;
 
 private:
   vtkVesselMorphFilter(const vtkVesselMorphFilter&) = delete;

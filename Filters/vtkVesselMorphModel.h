@@ -7,11 +7,13 @@
 
 #include "LumenMorphs.h"
 #include "SurfaceBinding.h"
+#include "SurfaceQuality.h"
 #include "VesselTree.h"
 
 #include "vtkType.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,8 @@ struct vtkVesselMorphModel
   vesselmorph::SurfaceBinding Binding;
   std::vector<vesselmorph::Vec3> CenterlinePoints; // the input centerline's points
   std::unique_ptr<vesselmorph::SectionIndex> Sections;
+  /** The input surface's quality, measured when a tool first checks its output. */
+  std::optional<vesselmorph::meshing::SurfaceQuality> InputQuality;
   // What the model was built from.
   vtkMTimeType SurfaceTime = 0;
   vtkMTimeType CenterlinesTime = 0;

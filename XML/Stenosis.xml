@@ -51,6 +51,10 @@
         <DoubleRangeDomain name="range" min="0.05" max="100" />
         <Documentation>Control-point spacing of the vessel model, in multiples of the branch's mean radius.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CheckQuality" command="SetCheckQuality" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Check the result as Vessel Quality does (self-intersections with CGAL, degenerate triangles) and the smallest angle of the moved triangles, and warn, naming the parameter to change, when the surface intersects itself more, has more degenerate triangles, or that angle fell below half. Off by default: it costs many morph updates.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ControlPointInformation" command="GetControlPointInformation"
                             information_only="1" si_class="vtkSIDataArrayProperty">
         <Documentation>The control points of the last update (rest and current position, role, upstream neighbour), for the 3D widget.</Documentation>

@@ -1,6 +1,6 @@
 # VesselMorph::Meshing: surface quality (CGAL), tetrahedral meshing (TetGen), SimVascular export.
-# The CGAL and TetGen code lives in the plain C++ static library of Core/.
-add_subdirectory(Core)
+# The CGAL and TetGen code lives in the plain C++ static library of Core/ (added by the top level,
+# as VesselMorph::Filters uses it too).
 
 set(classes
   vtkVesselQualityFilter

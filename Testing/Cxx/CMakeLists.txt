@@ -13,4 +13,10 @@ if (VESSELMORPH_BUILD_PLUGIN)
   target_link_libraries(TestFilterBadInput PRIVATE VesselMorph::Filters VTK::CommonCore VTK::CommonDataModel
     GTest::gtest_main)
   gtest_discover_tests(TestFilterBadInput TEST_PREFIX "Filters.")
+
+  # The shape tools' quality check (CheckQuality).
+  add_executable(TestMorphQuality TestMorphQuality.cxx)
+  target_link_libraries(TestMorphQuality PRIVATE VesselMorph::Filters VTK::CommonCore VTK::CommonDataModel
+    GTest::gtest_main)
+  gtest_discover_tests(TestMorphQuality TEST_PREFIX "Filters.")
 endif ()

@@ -48,6 +48,20 @@ struct PairHash
 };
 }
 
+double smallestAngle(const Point& p0, const Point& p1, const Point& p2)
+{
+  const Point e[3] = { sub(p1, p0), sub(p2, p1), sub(p0, p2) };
+  const double len[3] = { norm(e[0]), norm(e[1]), norm(e[2]) };
+  double smallest = 180.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    // Angle at the vertex between edge k (outgoing) and edge k-1 (incoming, reversed).
+    const double c = -dot(e[k], e[(k + 2) % 3]) / (len[k] * len[(k + 2) % 3]);
+    smallest = std::min(smallest, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
+  }
+  return smallest;
+}
+
 bool SurfaceQuality::readyForVolumeMeshing() const
 {
   return boundaryEdges == 0 && nonManifoldEdges == 0 && degenerateTriangles == 0 && selfIntersections == 0;
@@ -93,14 +107,7 @@ SurfaceQuality measureSurface(const std::vector<Point>& points, const std::vecto
       continue;
     }
     anyShape = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      // Angle at the vertex between edge k (outgoing) and edge k-1 (incoming, reversed).
-      const Point& out = e[k];
-      const Point& in = e[(k + 2) % 3];
-      const double c = -dot(out, in) / (len[k] * len[(k + 2) % 3]);
-      minimumAngle = std::min(minimumAngle, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
-    }
+    minimumAngle = std::min(minimumAngle, smallestAngle(p0, p1, p2));
     maximumAspect = std::max(maximumAspect, longest * (len[0] + len[1] + len[2]) / (4.0 * std::sqrt(3.0) * area));
   }
   for (const auto& [edge, use] : edges)
@@ -138,6 +145,31 @@ std::string describeProblems(const SurfaceQuality& q)
   add(q.degenerateTriangles > 0, std::to_string(q.degenerateTriangles) + " degenerate triangles");
   add(q.selfIntersections > 0, std::to_string(q.selfIntersections) + " pairs of intersecting triangles (" +
       std::to_string(q.selfIntersectingTriangles) + " triangles; see the SelfIntersecting cell array of VesselQuality)");
+  return msg.str();
+}
+
+std::string describeDegradation(
+  const SurfaceQuality& before, const SurfaceQuality& after, double angleBefore, double angleAfter)
+{
+  std::ostringstream msg;
+  const char* sep = "";
+  if (after.selfIntersections > before.selfIntersections)
+  {
+    msg << sep << after.selfIntersections << " pairs of triangles intersect (" << before.selfIntersections
+        << " before; the VesselQuality filter marks them)";
+    sep = "; ";
+  }
+  if (after.degenerateTriangles > before.degenerateTriangles)
+  {
+    msg << sep << after.degenerateTriangles << " triangles are degenerate (" << before.degenerateTriangles
+        << " before)";
+    sep = "; ";
+  }
+  if (angleAfter < 0.5 * angleBefore)
+  {
+    msg << sep << "the smallest angle of the moved triangles fell to " << angleAfter << " degrees (" << angleBefore
+        << " before)";
+  }
   return msg.str();
 }
 }

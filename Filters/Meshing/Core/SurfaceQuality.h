@@ -43,6 +43,17 @@ SurfaceQuality measureSurface(const std::vector<Point>& points, const std::vecto
 
 /** One line saying why a surface is not ready for volume meshing (empty when readyForVolumeMeshing()). */
 std::string describeProblems(const SurfaceQuality& quality);
+
+/** The smallest angle of a triangle, in degrees (NaN for a triangle with a zero-length edge). */
+double smallestAngle(const Point& a, const Point& b, const Point& c);
+
+/**
+ * What a change of shape did to a surface, in one line (empty when nothing got worse): more
+ * intersecting triangle pairs or degenerate triangles than before, or a smallest angle of the
+ * triangles it moved (angleBefore, angleAfter) below half of what it was.
+ */
+std::string describeDegradation(
+  const SurfaceQuality& before, const SurfaceQuality& after, double angleBefore, double angleAfter);
 }
 }
 
