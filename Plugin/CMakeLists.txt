@@ -53,6 +53,7 @@ paraview_add_plugin(VesselMorph
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ZeroDModelReader.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VesselQuality.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VolumeMesh.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RemeshRegion.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SimVascularMeshWriter.xml")
 target_link_libraries(VesselMorph PRIVATE ParaView::pqApplicationComponents ParaView::RemotingViews)
 target_include_directories(VesselMorph PRIVATE "${widgets_dir}")

@@ -5,7 +5,8 @@
 set(classes
   vtkVesselQualityFilter
   vtkVolumeMeshFilter
-  vtkSimVascularMeshWriter)
+  vtkSimVascularMeshWriter
+  vtkRemeshRegionFilter)
 
 vtk_module_add_module(VesselMorph::Meshing
   CLASSES ${classes}

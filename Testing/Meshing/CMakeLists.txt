@@ -5,7 +5,8 @@ set(meshing_tests
   TestVesselQuality
   TestVolumeMesh
   TestSimVascularExport
-  TestSimVascularRealModel)
+  TestSimVascularRealModel
+  TestRemeshRegion)
 
 foreach (test IN LISTS meshing_tests)
   add_test(NAME "Meshing.${test}"

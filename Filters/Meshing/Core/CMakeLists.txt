@@ -6,6 +6,7 @@ find_library(TETGEN_LIBRARY NAMES tet tetgen REQUIRED)
 
 add_library(VesselMorphMeshingCore STATIC
   SelfIntersections.cxx
+  RegionRemesher.cxx
   SurfaceQuality.cxx
   TetMesher.cxx)
 target_include_directories(VesselMorphMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
