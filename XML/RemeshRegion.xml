@@ -8,8 +8,8 @@
         is remeshed with CGAL's isotropic remeshing toward Target Edge Length (0: the region's mean
         edge length before the edit), face by face (ModelFaceID or CellEntityIds). The region's
         border, face borders and open borders are protected: every point outside the region
-        keeps its position exactly, caps stay. Output: the kept points in input order, then the
-        new ones; the triangles outside the region, then the region's new ones (cell array
+        keeps its position exactly, caps stay. Output: the input's points that remain, in input
+        order, then the new ones; the triangles outside the region, then the region's new ones (cell array
         Remeshed = 1). The face ids are exact; other arrays come from the nearest input point or
         cell; Normals are dropped. Severe constrictions crush the triangles of a coarse mesh
         (the svMorph paper's limitation): this restores their shape before Volume Mesh.

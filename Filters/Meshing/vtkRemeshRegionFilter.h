@@ -10,8 +10,8 @@
  * mean edge length of the region before the morph, the model's own resolution), face patch by face
  * patch (ModelFaceID, or CellEntityIds): edges on the region's border, between face ids and on the
  * surface's border are protected, so every point outside the region, and on its border, keeps its
- * position exactly and caps stay where they are. Output: the points kept, in input order, then the
- * new ones; the triangles outside the region, in input order, then the region's new ones. The face
+ * position exactly and caps stay where they are. Output: the input's points that remain (those
+ * inside the region relaxed by the remeshing), in input order, then the new ones; the triangles outside the region, in input order, then the region's new ones. The face
  * id array is exact; other point and cell arrays come from the input point or cell itself where it
  * remains, else from the nearest input point (for cells: a cell of the same face at that point);
  * "Normals" arrays are dropped (recompute them), and the cell array Remeshed is 1 on the new

@@ -1,4 +1,5 @@
 // Unit tests of the meshing core (plain C++): surface figures, CGAL self-intersections, TetGen.
+#include "RegionRemesher.h"
 #include "SelfIntersections.h"
 #include "SurfaceQuality.h"
 #include "TetMesher.h"
@@ -279,4 +280,83 @@ TEST(TetMesher, RefusesBadInput)
   {
     EXPECT_NE(std::string(e.what()).find("TetGen failed"), std::string::npos) << e.what();
   }
+}
+
+TEST(RegionRemesher, RemeshesOneCubeSideAndKeepsTheRestExactly)
+{
+  // A 4 x 4 grid on each side, face id per side; the side x = 0 (the first 32 triangles) remeshed.
+  const int n = 4;
+  TriangleSoup cube = gridCube(n);
+  std::vector<std::uint8_t> region(cube.triangles.size(), 0);
+  for (std::size_t t = 0; t < cube.triangles.size(); ++t)
+  {
+    cube.faceIds.push_back(1 + static_cast<int>(t / (2 * n * n)));
+    region[t] = t < 2 * n * n;
+  }
+  const auto out = remeshRegion(cube, region, 0.15, 3);
+  // Points inside the side may move (in its plane) or go; all others stay, exactly.
+  auto insideSide = [](const Point& p) { return p[0] == 0.0 && p[1] > 0.0 && p[1] < 1.0 && p[2] > 0.0 && p[2] < 1.0; };
+  std::vector<bool> kept(cube.points.size(), false);
+  for (std::size_t i = 0; i < out.surface.points.size(); ++i)
+  {
+    const auto source = out.sourcePoint[i];
+    if (source >= 0)
+    {
+      kept[source] = true;
+    }
+    if (source >= 0 && !insideSide(cube.points[source]))
+    {
+      EXPECT_EQ(out.surface.points[i], cube.points[source]) << "point " << source << " outside the region moved";
+    }
+    else
+    {
+      EXPECT_NEAR(out.surface.points[i][0], 0.0, 1e-12) << "point " << i << " left the side's plane";
+    }
+  }
+  for (std::size_t i = 0; i < cube.points.size(); ++i)
+  {
+    EXPECT_TRUE(kept[i] || insideSide(cube.points[i])) << "point " << i << " outside the region was lost";
+  }
+  // The other sides' triangles, in order; the side's new ones keep face id 1 and tile its unit area.
+  const std::size_t others = cube.triangles.size() - 2 * n * n;
+  double sideArea = 0.0;
+  for (std::size_t t = 0; t < out.surface.triangles.size(); ++t)
+  {
+    if (t < others)
+    {
+      EXPECT_EQ(out.sourceTriangle[t], static_cast<std::int64_t>(t + 2 * n * n));
+      EXPECT_EQ(out.surface.faceIds[t], cube.faceIds[t + 2 * n * n]);
+      continue;
+    }
+    EXPECT_EQ(out.sourceTriangle[t], -1);
+    EXPECT_EQ(out.surface.faceIds[t], 1);
+    const auto& tri = out.surface.triangles[t];
+    const auto& a = out.surface.points[tri[0]];
+    const auto& b = out.surface.points[tri[1]];
+    const auto& c = out.surface.points[tri[2]];
+    sideArea += 0.5 * std::abs((b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]));
+  }
+  EXPECT_GT(out.surface.triangles.size() - others, 2u * n * n) << "the side was not refined toward 0.15";
+  EXPECT_NEAR(sideArea, 1.0, 1e-9);
+  const auto q = measureSurface(out.surface.points, out.surface.triangles);
+  EXPECT_EQ(q.boundaryEdges, 0);
+  EXPECT_EQ(q.nonManifoldEdges, 0);
+  EXPECT_TRUE(q.consistentlyOriented);
+  EXPECT_EQ(q.selfIntersections, 0);
+  EXPECT_NEAR(q.volume, 1.0, 1e-9);
+}
+
+TEST(RegionRemesher, RefusesBadArguments)
+{
+  TriangleSoup cube;
+  addCube(cube, { 0.0, 0.0, 0.0 });
+  std::vector<std::uint8_t> region(cube.triangles.size(), 1);
+  EXPECT_THROW(remeshRegion(cube, std::vector<std::uint8_t>(3, 1), 0.2, 3), MeshingError);
+  EXPECT_THROW(remeshRegion(cube, region, 0.0, 3), MeshingError);
+  EXPECT_THROW(remeshRegion(cube, region, 0.2, 0), MeshingError);
+  // Protected borders (the cube's edges, length 1 and sqrt 2 between faces) longer than twice the target.
+  EXPECT_THROW(remeshRegion(cube, region, 0.1, 3), MeshingError);
+  TriangleSoup flipped = cube;
+  std::swap(flipped.triangles[0][0], flipped.triangles[0][1]);
+  EXPECT_THROW(remeshRegion(flipped, region, 0.6, 3), MeshingError);
 }

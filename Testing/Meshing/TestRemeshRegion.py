@@ -84,4 +84,18 @@ centre, direction = cl_points[middle], cl_points[middle + 1] - cl_points[middle 
 narrowed = Stenosis(Input=demo, Centerlines=centerlines, Center=list(centre), AreaReduction=90, Width=1.0)
 check_remesh("SimVascular demo", demo, OutputPort(narrowed, 0), centre, direction,
              vt.section_area(vt.fetch(demo), centre, direction))
+
+# Bad input: a Reference that is another surface, a surface CGAL cannot hold; the input untouched.
+for label, surface, reference, expected in (
+        ("another surface as Reference", OutputPort(stenosis, 0), demo, "same points and cells"),
+        ("non-manifold surface", mt.source(mt.polydata([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0, -1, 0.5]],
+                                                       [[0, 1, 2], [0, 1, 3], [1, 0, 4]])),
+         mt.source(mt.polydata([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 2], [0, -1, 0.5]],
+                               [[0, 1, 2], [0, 1, 3], [1, 0, 4]])), "non-manifold")):
+    before = np.asarray(vt.fetch(surface).Points).copy()
+    with mt.CapturedErrors() as errors:
+        out = vt.fetch(RemeshRegion(Input=surface, Reference=reference))
+    vt.check(out.GetNumberOfCells() == 0 and expected in errors.text,
+             "RemeshRegion refuses a %s: %s" % (label, errors.text.strip()[:160]))
+    vt.check(np.array_equal(np.asarray(vt.fetch(surface).Points), before), "RemeshRegion leaves the input of the %s" % label)
 vt.finish()

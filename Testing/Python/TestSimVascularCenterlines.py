@@ -269,4 +269,25 @@ def inlet_pressure(centerlines):
 
 p_converted, p_sv = inlet_pressure(converted), inlet_pressure(sv_own)
 vt.check_close(p_converted, p_sv, 0.02 * p_sv, "0D on the converted VMTK centerlines vs on SimVascular's: inlet pressure")
+
+# Bad input: no radius and no surface to measure one, centerlines in mm around a surface in cm.
+from paraview.simple import PVTrivialProducer, Transform  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
+bare_lines = vtkPolyData()
+bare_lines.DeepCopy(sm.Fetch(sv_vmtk))
+bare_lines.GetPointData().Initialize()
+no_radius = PVTrivialProducer()
+no_radius.GetClientSideObject().SetOutput(bare_lines)
+in_mm = Transform(Input=sv_vmtk)
+in_mm.Transform.Scale = [10, 10, 10]
+for label, proxy, expected in (
+        ("centerlines without radius or surface", SimVascularCenterlines(Input=no_radius), "no radius array"),
+        ("centerlines in mm around a surface in cm", SimVascularCenterlines(Input=in_mm, Surface=sv_surface), "mm")):
+    window, previous = vtkStringOutputWindow(), vtkOutputWindow.GetInstance()
+    vtkOutputWindow.SetInstance(window)
+    out = vt.fetch(proxy)
+    vtkOutputWindow.SetInstance(previous)
+    vt.check(out.GetNumberOfPoints() == 0 and expected in window.GetOutput(),
+             "SimVascularCenterlines refuses %s: %s" % (label, window.GetOutput().strip()[:200]))
 vt.finish()
