@@ -110,6 +110,14 @@ private:
 };
 
 /**
+ * Lumen area at tree places: the plane section normal to the centerline of the wall triangles of
+ * the place's branch that span it; NaN where that section is not closed (inside junctions, where
+ * the wall belongs to several branches, or past the ends).
+ */
+std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& index, const SurfaceMesh& mesh,
+  const std::vector<TreePoint>& where);
+
+/**
  * @brief How the lumen changed at each centerline point: the ratios of the plane section normal
  * to the centerline (cut from the wall triangles of the same branch that span that place)
  * after and before.
