@@ -12,4 +12,4 @@ vtk_module_add_module(VesselMorph::Meshing
   CLASSES ${classes}
   SOURCES vtkMeshingConversion.cxx
   PRIVATE_HEADERS vtkMeshingConversion.h)
-vtk_module_link(VesselMorph::Meshing PRIVATE VesselMorphMeshingCore)
+vtk_module_link(VesselMorph::Meshing PRIVATE VesselMorphMeshingCore VesselMorphCore)

@@ -1,5 +1,8 @@
 #include "vtkSimVascularMeshWriter.h"
 
+#include "FaceNames.h"
+#include "InputError.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -17,17 +20,13 @@
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkXMLDataElement.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
-#include "vtkXMLUtilities.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
@@ -74,55 +73,19 @@ vtkSmartPointer<vtkIntArray> intArray(const char* name, vtkIdType n)
   return a;
 }
 
-void collectFaces(vtkXMLDataElement* element, std::map<int, Face>& faces)
-{
-  if (!element)
-  {
-    return;
-  }
-  if (std::string(element->GetName() ? element->GetName() : "") == "face")
-  {
-    int id = 0;
-    const char* name = element->GetAttribute("name");
-    const char* type = element->GetAttribute("type");
-    if (element->GetScalarAttribute("id", id) && name && *name)
-    {
-      faces[id] = { name, !(type && std::string(type) == "cap") };
-    }
-  }
-  for (int i = 0; i < element->GetNumberOfNestedElements(); ++i)
-  {
-    collectFaces(element->GetNestedElement(i), faces);
-  }
-}
-
 std::map<int, Face> readModelFile(const std::string& path)
 {
-  // SimVascular's .mdl has two top-level elements (<format/> and <model>), which strict XML
-  // parsers refuse: parse the content under one synthetic root, without the declaration.
-  std::ifstream file(path);
-  if (!file)
-  {
-    throw WriteError("cannot open the model file " + path);
-  }
-  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (text.compare(0, 5, "<?xml") == 0)
-  {
-    const auto end = text.find("?>");
-    text.erase(0, end == std::string::npos ? text.size() : end + 2);
-  }
-  text = "<mdl>" + text + "</mdl>";
-  vtkSmartPointer<vtkXMLDataElement> root;
-  root.TakeReference(vtkXMLUtilities::ReadElementFromString(text.c_str()));
-  if (!root)
-  {
-    throw WriteError("cannot parse the model file " + path);
-  }
   std::map<int, Face> faces;
-  collectFaces(root, faces);
-  if (faces.empty())
+  try
   {
-    throw WriteError("the model file " + path + " names no faces (<face id= name= type=>)");
+    for (const auto& [id, face] : vesselmorph::readFaceNames(path))
+    {
+      faces[id] = { face.name, face.type != vesselmorph::FaceType::Cap };
+    }
+  }
+  catch (const vesselmorph::InputError& e)
+  {
+    throw WriteError(e.what());
   }
   for (const auto& [id, face] : faces)
   {
