@@ -80,7 +80,8 @@ private:
   QVector<double> DragPath;
   bool Dragging = false;
   bool Selected = false;
-  bool SeeThrough = false; // the surface was made translucent to show the control points
+  bool SeeThrough = false;      // the surface was made translucent to show the control points
+  bool DepthPeelingOff = false; // and the view's depth peeling turned off for the while
   QPointer<pqPipelineSource> Source;
   QLabel* Status = nullptr;
   QTableWidget* Table = nullptr;

@@ -1,6 +1,7 @@
 """The GUI's live Tortuosity drag on the real models in ../shared/data: each mouse motion appends
 one handle position to DragPath, updates the pipeline and renders the view (what the handle
-widget does per motion). Prints the medians of the update and of the render per motion, and
+widget does per motion), with the view as the open panel shows it (see-through surface without
+depth peeling, centerlines, control points as spheres). Prints the medians of the update and of the render per motion, and
 the updates per second they allow.
 A bench, not a test.
 
@@ -15,7 +16,7 @@ import time
 import numpy as np
 
 from paraview import servermanager as sm
-from paraview.simple import CreateView, OpenDataFile, Render, ResetCamera, Show, Tortuosity
+from paraview.simple import CreateView, OpenDataFile, OutputPort, Render, ResetCamera, Show, Tortuosity
 
 motions = int(sys.argv[1]) if len(sys.argv) > 1 else 40
 root = os.path.join(os.environ.get("VESSELMORPH_SHARED_DATA", "../shared/data"), "models")
@@ -59,7 +60,13 @@ for name, surface_file, centerline_file in models:
     direction = np.cross(tangent, [0.0, 0.0, 1.0] if abs(tangent[2]) < 0.9 else [1.0, 0.0, 0.0])
     direction /= np.linalg.norm(direction)
     drag.HandlePosition = list(grab[:3])
-    Show(drag, view)
+    # What the view shows while the Tortuosity panel is open.
+    Show(drag, view).Opacity = 0.35
+    Show(OutputPort(drag, 1), view)
+    controls = Show(OutputPort(drag, 2), view)
+    controls.RenderPointsAsSpheres = 1
+    controls.PointSize = 14
+    view.DepthPeeling = 0
     ResetCamera(view)
     Render(view)
     path, updates, renders = [], [], []
