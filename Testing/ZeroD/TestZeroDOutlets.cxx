@@ -68,7 +68,7 @@ double value(const BoundaryCondition& bc, const std::string& key)
 }
 
 /** A symmetric Y: trunk along z from the origin, two daughters. */
-VesselTree bifurcation()
+VesselTree bifurcation(const TreeOptions& options = {})
 {
   VesselParameters p;
   p.shape = VesselShape::Bifurcation;
@@ -81,7 +81,7 @@ VesselTree bifurcation()
   {
     input.lines.push_back({ line[0], line[1] });
   }
-  return VesselTree::fromCenterlines(input);
+  return VesselTree::fromCenterlines(input, options);
 }
 
 /** Adds a flat disc (a fan of triangles) of face `id` at `center`, facing `normal`. */
@@ -316,20 +316,9 @@ TEST(FaceNames, TreeRootedAtAChosenEnd)
   // The inlet can be any end, e.g. the cap that the outlet files leave without a condition.
   const auto tree = bifurcation();
   const Vec3 outlet = tree.nodes()[ends(tree)[2]].position;
-  VesselParameters p;
-  p.shape = VesselShape::Bifurcation;
-  p.radius = 0.5;
-  p.length = 5.0;
-  p.daughterLength = 4.0;
-  const auto c = idealizedCenterline(p);
-  CenterlineInput input{ c.points, {}, c.radius };
-  for (const auto& line : c.lines)
-  {
-    input.lines.push_back({ line[0], line[1] });
-  }
   TreeOptions options;
   options.inlet = outlet + Vec3(0.01, 0, 0);
-  const auto rooted = VesselTree::fromCenterlines(input, options);
+  const auto rooted = bifurcation(options);
   EXPECT_NEAR((rooted.nodes()[rooted.inletNode()].position - outlet).norm(), 0.0, 1e-12);
   EXPECT_EQ(rooted.numberOfEnds(), 3);
 }
