@@ -2,9 +2,7 @@
 
 #include "pqApplicationCore.h"
 #include "pqPipelineSource.h"
-#include "pqProxy.h"
 #include "pqServerManagerModel.h"
-#include "pqUndoStack.h"
 #include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
@@ -67,23 +65,8 @@ void pqAneurysmSpherePropertyWidget::snapAfterDrag()
 
 void pqAneurysmSpherePropertyWidget::keepOnCenterline()
 {
-  // A default or typed centre off the vessel: the tool used the nearest centerline point, so
-  // show (and keep) the sphere there.
-  if (!this->snaps() || !this->Source || this->Source->modifiedState() != pqProxy::UNMODIFIED)
+  if (this->snaps())
   {
-    return;
+    this->ControlPoints.keepOnCenterline(this->Source, this->CenterProperty);
   }
-  std::array<double, 3> center;
-  vtkSMPropertyHelper(this->CenterProperty).Get(center.data(), 3);
-  const std::array<double, 3> snapped = this->ControlPoints.onCenterline(center);
-  if (pqVesselMorphControlPoints::distance(center, snapped) < 1e-9)
-  {
-    return;
-  }
-  SCOPED_UNDO_EXCLUDE();
-  vtkSMPropertyHelper(this->CenterProperty).Set(snapped.data(), 3);
-  this->proxy()->UpdateVTKObjects();
-  this->Source->updatePipeline();
-  this->Source->setModifiedState(pqProxy::UNMODIFIED);
-  pqApplicationCore::instance()->render();
 }

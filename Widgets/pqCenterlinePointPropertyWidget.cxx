@@ -293,22 +293,10 @@ void pqCenterlinePointPropertyWidget::refreshControlPoints()
 
 void pqCenterlinePointPropertyWidget::keepOnCenterline()
 {
-  // A default or typed centre off the vessel: the tool used the nearest centerline point, so
-  // show (and keep) the handle there.
-  std::array<double, 3> position;
-  vtkSMPropertyHelper(this->TargetProperty).Get(position.data(), 3);
-  const std::array<double, 3> snapped = this->ControlPoints.onCenterline(position);
-  if (this->ControlPoints.empty() || this->Dragging || pqVesselMorphControlPoints::distance(position, snapped) < 1e-9 ||
-    !this->isApplied() || (this->Source && this->Source->modifiedState() != pqProxy::UNMODIFIED))
+  if (!this->Dragging)
   {
-    return;
+    this->ControlPoints.keepOnCenterline(this->Source, this->TargetProperty);
   }
-  SCOPED_UNDO_EXCLUDE();
-  vtkSMPropertyHelper(this->TargetProperty).Set(snapped.data(), 3);
-  this->proxy()->UpdateVTKObjects();
-  this->Source->updatePipeline();
-  this->Source->setModifiedState(pqProxy::UNMODIFIED);
-  pqApplicationCore::instance()->render();
 }
 
 void pqCenterlinePointPropertyWidget::setHandle(const std::array<double, 3>& p)

@@ -1,5 +1,9 @@
 #include "pqVesselMorphControlPoints.h"
 
+#include "pqApplicationCore.h"
+#include "pqPipelineSource.h"
+#include "pqProxy.h"
+#include "pqUndoStack.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 
@@ -69,4 +73,25 @@ int pqVesselMorphControlPoints::nearestUnpinned(const std::array<double, 3>& p) 
     }
   }
   return nearest;
+}
+
+void pqVesselMorphControlPoints::keepOnCenterline(pqPipelineSource* tool, vtkSMProperty* point) const
+{
+  if (this->empty() || !tool || !point || tool->modifiedState() != pqProxy::UNMODIFIED)
+  {
+    return;
+  }
+  std::array<double, 3> position;
+  vtkSMPropertyHelper(point).Get(position.data(), 3);
+  const std::array<double, 3> snapped = this->onCenterline(position);
+  if (distance(position, snapped) < 1e-9)
+  {
+    return;
+  }
+  SCOPED_UNDO_EXCLUDE();
+  vtkSMPropertyHelper(point).Set(snapped.data(), 3);
+  tool->getProxy()->UpdateVTKObjects();
+  tool->updatePipeline();
+  tool->setModifiedState(pqProxy::UNMODIFIED);
+  pqApplicationCore::instance()->render();
 }

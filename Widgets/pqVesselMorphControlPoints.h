@@ -13,6 +13,7 @@
 
 #include <array>
 
+class pqPipelineSource;
 class vtkSMProperty;
 class vtkSMProxy;
 
@@ -46,6 +47,13 @@ public:
 
   /** The unpinned control point nearest to p (by current position), -1 when there is none. */
   int nearestUnpinned(const std::array<double, 3>& p) const;
+
+  /**
+   * Moves the tool's point property (e.g. its Center) onto the centerline and updates the tool,
+   * when the tool is applied and unchanged since (a default or typed point off the vessel: the
+   * tool used the nearest centerline point, so the widget shows and keeps it there).
+   */
+  void keepOnCenterline(pqPipelineSource* tool, vtkSMProperty* point) const;
 
   static double distance(const std::array<double, 3>& a, const std::array<double, 3>& b);
 
