@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -251,7 +252,19 @@ int vtkZeroDSimulationFilter::RequestData(
     {
       // Never leave a half-written file in place of a good one.
       const std::string target = this->ModelFileName, partial = target + ".partial";
-      vesselmorph::zerod::writeModelFile(built.model, partial);
+      try
+      {
+        vesselmorph::zerod::writeModelFile(built.model, partial);
+      }
+      catch (const std::runtime_error&)
+      {
+        std::error_code ignored;
+        if (std::filesystem::is_regular_file(partial, ignored))
+        {
+          std::remove(partial.c_str()); // a partial file of ours, not whatever else holds the name
+        }
+        throw vesselmorph::zerod::InputError("cannot write the 0D model to " + target);
+      }
       if (std::rename(partial.c_str(), target.c_str()) != 0)
       {
         std::remove(partial.c_str());

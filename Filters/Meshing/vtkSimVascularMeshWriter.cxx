@@ -30,6 +30,8 @@
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkSimVascularMeshWriter);
 
@@ -219,32 +221,67 @@ vtkSmartPointer<vtkPolyData> boundaryFromFaceIds(vtkUnstructuredGrid* volume)
   return boundary;
 }
 
-/** Writes to a temporary name in the same folder, then renames (atomic on POSIX). */
-void writeXml(vtkXMLWriter* writer, vtkDataObject* data, const fs::path& path)
+/**
+ * The folder's files, each written under a temporary name in its own folder and renamed only once
+ * all are written: a failure leaves every previous file as it was, and no temporary behind.
+ */
+class StagedFiles
 {
-  const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".part");
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary(); // inline: no appended section (see README on Debian's expat)
-  writer->SetFileName(temporary.string().c_str());
-  if (!writer->Write())
+public:
+  StagedFiles() = default;
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+  ~StagedFiles()
   {
     std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw WriteError("cannot write " + path.string());
+    for (const auto& file : this->Files)
+    {
+      if (fs::is_regular_file(file.first, ignored))
+      {
+        fs::remove(file.first, ignored);
+      }
+    }
   }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error)
-  {
-    throw WriteError("cannot rename " + temporary.string() + " to " + path.string() + ": " + error.message());
-  }
-}
 
-void writeSurface(vtkPolyData* surface, const fs::path& path)
-{
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writeXml(writer, surface, path);
-}
+  void write(vtkXMLWriter* writer, vtkDataObject* data, const fs::path& path)
+  {
+    const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".part");
+    this->Files.emplace_back(temporary, path);
+    writer->SetInputData(data);
+    writer->SetDataModeToBinary(); // inline: no appended section (see README on Debian's expat)
+    writer->SetFileName(temporary.string().c_str());
+    // Write() reports success even when the file could not be opened: the error code tells.
+    if (!writer->Write() || writer->GetErrorCode() != vtkErrorCode::NoError)
+    {
+      throw WriteError("cannot write " + path.string());
+    }
+  }
+
+  void writeSurface(vtkPolyData* surface, const fs::path& path)
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    this->write(writer, surface, path);
+  }
+
+  /** Renames every temporary to its file (atomic each on POSIX). */
+  void commit()
+  {
+    while (!this->Files.empty())
+    {
+      const auto [temporary, path] = this->Files.back();
+      std::error_code error;
+      fs::rename(temporary, path, error);
+      if (error)
+      {
+        throw WriteError("cannot rename " + temporary.string() + " to " + path.string() + ": " + error.message());
+      }
+      this->Files.pop_back();
+    }
+  }
+
+private:
+  std::vector<std::pair<fs::path, fs::path>> Files;
+};
 }
 
 vtkSimVascularMeshWriter::vtkSimVascularMeshWriter()
@@ -491,11 +528,12 @@ void vtkSimVascularMeshWriter::WriteData()
     {
       throw WriteError("cannot create " + (folder / "mesh-surfaces").string() + ": " + error.message());
     }
+    StagedFiles files;
     {
       vtkNew<vtkXMLUnstructuredGridWriter> writer;
-      writeXml(writer, volume, folder / "mesh-complete.mesh.vtu");
+      files.write(writer, volume, folder / "mesh-complete.mesh.vtu");
     }
-    writeSurface(subset(exterior, [&] {
+    files.writeSurface(subset(exterior, [&] {
       std::vector<vtkIdType> all(nfaces);
       for (vtkIdType c = 0; c < nfaces; ++c)
       {
@@ -504,11 +542,12 @@ void vtkSimVascularMeshWriter::WriteData()
       return all;
     }()),
       folder / "mesh-complete.exterior.vtp");
-    writeSurface(subset(exterior, wallCells), folder / "walls_combined.vtp");
+    files.writeSurface(subset(exterior, wallCells), folder / "walls_combined.vtp");
     for (const auto& [id, cells] : cellsOfFace)
     {
-      writeSurface(subset(exterior, cells), folder / "mesh-surfaces" / (named[id].name + ".vtp"));
+      files.writeSurface(subset(exterior, cells), folder / "mesh-surfaces" / (named[id].name + ".vtp"));
     }
+    files.commit();
   }
   catch (const std::exception& e)
   {

@@ -20,8 +20,8 @@
  *
  * Face names and types come from the SimVascular model file (`.mdl`, `<face id= name= type=>`)
  * when ModelFileName is set; otherwise planar faces are caps `cap_<id>` and the others walls
- * `wall_<id>`. Each file is written under a temporary name and renamed, so a reader never sees a
- * partial file. Files are VTK XML with inline binary data (readable by every VTK 9 reader,
+ * `wall_<id>`. Each file is written under a temporary name, and all are renamed only once every one is
+ * written: a reader never sees a partial file, and a failed write leaves the previous files intact. Files are VTK XML with inline binary data (readable by every VTK 9 reader,
  * Debian's included).
  */
 #ifndef vtkSimVascularMeshWriter_h

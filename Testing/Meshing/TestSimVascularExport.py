@@ -76,4 +76,34 @@ with mt.CapturedErrors() as errors:
 vt.check("SimVascular export" in errors.text and not os.path.exists(folder3),
          "mismatched surface: refused, nothing written (%s)" % errors.text.strip().splitlines()[-1:])
 
+# A failed export leaves the previous folder as it was, file for file, and no temporary behind.
+# (The tests run as root, so an unwritable folder cannot be made: a folder in the way of the
+# last file's temporary name makes that write fail instead.)
+def folder_bytes(root):
+    files = {}
+    for where, _, names in os.walk(root):
+        for name in names:
+            with open(os.path.join(where, name), "rb") as f:
+                files[os.path.relpath(os.path.join(where, name), root)] = f.read()
+    return files
+
+
+before = folder_bytes(folder)
+blocker = os.path.join(folder, "mesh-surfaces", ".cap_4.vtp.part")
+os.mkdir(blocker)
+finer = VolumeMesh(Input=OutputPort(y, 0), MaximumEdgeSize=0.4)
+with mt.CapturedErrors() as errors:
+    failing = sm.writers.SimVascularMeshWriter(Input=OutputPort(finer, 0), Surface=OutputPort(finer, 1), FileName=folder)
+    failing.UpdatePipeline()
+os.rmdir(blocker)
+vt.check("cannot write" in errors.text and "cap_4.vtp" in errors.text,
+         "failed write: reported (%s)" % errors.text.strip().splitlines()[-1:])
+vt.check(folder_bytes(folder) == before, "failed write: every previous file intact, no temporary left (%d files)" % len(before))
+vt.check(mt.fetch(finer, 0).GetNumberOfCells() != volume.GetNumberOfCells(), "failed write: the new mesh differs")
+# The same export without the obstacle replaces the folder's files.
+failing.UpdatePipeline()
+after = folder_bytes(folder)
+vt.check(sorted(after) == sorted(before) and after["mesh-complete.mesh.vtu"] != before["mesh-complete.mesh.vtu"],
+         "rewrite: the folder now holds the new mesh")
+
 vt.finish()

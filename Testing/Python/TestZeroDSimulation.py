@@ -65,6 +65,27 @@ if solver:
     vt.check_close(float(row[header.index("pressure_in")]), (R + 1000.0) * 5.0, 1e-6 * (R + 1000.0) * 5.0,
                    "vesselmorph-zerod on the saved model: inlet pressure")
 
+# A save that fails (here a folder in the way of the temporary name: the tests run as root, so an
+# unwritable folder cannot be made) is an error, and the previous model file stays whole.
+with open(saved) as f:
+    good = f.read()
+os.mkdir(saved + ".partial")
+failing = ZeroDSimulation(Input=OutputPort(vessel, 1), Inflow=7.0, TotalResistance=1000.0, ModelFileName=saved)
+failing.UpdatePipeline()
+os.rmdir(saved + ".partial")
+with open(saved) as f:
+    vt.check(f.read() == good, "failed 0D save: the previous model file is intact")
+vt.check(failing.GetDataInformation().GetNumberOfRows() == 0, "failed 0D save: the request fails")
+if solver:
+    with open(csv) as f:
+        good_csv = f.read()
+    os.mkdir(csv + ".partial")
+    run = subprocess.run([solver, saved, csv], capture_output=True, text=True)
+    os.rmdir(csv + ".partial")
+    with open(csv) as f:
+        vt.check(run.returncode == 1 and "cannot write" in run.stderr and f.read() == good_csv,
+                 "vesselmorph-zerod failing to write: exit 1, message, previous CSV intact (%s)" % run.stderr.strip())
+
 # ... and opens in ParaView through the plugin's reader, solved again.
 from paraview.simple import OpenDataFile  # noqa: E402
 reread = vt.fetch(OpenDataFile(saved)).VTKObject

@@ -4,8 +4,10 @@
 #include "ZeroDJson.h"
 #include "ZeroDSolver.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv)
 {
@@ -18,16 +20,20 @@ int main(int argc, char** argv)
   {
     const vesselmorph::zerod::Model model = vesselmorph::zerod::readModelFile(argv[1]);
     const vesselmorph::zerod::Result result = vesselmorph::zerod::solve(model);
-    std::ofstream out(argv[2]);
+    // Never leave a half-written file in place of a good one: write aside, then rename.
+    const std::string target = argv[2], partial = target + ".partial";
+    std::ofstream out(partial);
     if (!out)
     {
-      std::cerr << "vesselmorph-zerod: cannot write '" << argv[2] << "'\n";
+      std::cerr << "vesselmorph-zerod: cannot write '" << target << "'\n";
       return 1;
     }
     vesselmorph::zerod::writeCsv(result, out);
-    if (!out.flush())
+    out.close();
+    if (!out || std::rename(partial.c_str(), target.c_str()) != 0)
     {
-      std::cerr << "vesselmorph-zerod: writing '" << argv[2] << "' failed\n";
+      std::remove(partial.c_str());
+      std::cerr << "vesselmorph-zerod: cannot write '" << target << "'\n";
       return 1;
     }
   }
