@@ -19,4 +19,10 @@ if (VESSELMORPH_BUILD_PLUGIN)
   target_link_libraries(TestMorphQuality PRIVATE VesselMorph::Filters VTK::CommonCore VTK::CommonDataModel
     GTest::gtest_main)
   gtest_discover_tests(TestMorphQuality TEST_PREFIX "Filters.")
+
+  # A long session: 10,000 Tortuosity updates with no growth in resident memory.
+  add_executable(TestLongSession TestLongSession.cxx)
+  target_link_libraries(TestLongSession PRIVATE VesselMorph::Filters VTK::CommonCore VTK::CommonDataModel
+    GTest::gtest_main)
+  gtest_discover_tests(TestLongSession TEST_PREFIX "Filters." PROPERTIES TIMEOUT 300)
 endif ()

@@ -12,7 +12,8 @@ set(python_tests
   TestTortuosity
   TestClientServer
   TestZeroDSimulation
-  TestZeroDSimulationRealData)
+  TestZeroDSimulationRealData
+  TestRepeatedApplyDelete)
 
 foreach (test IN LISTS python_tests)
   add_test(NAME "Python.${test}"
