@@ -147,13 +147,23 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
     vtkCellData* cd = surface->GetCellData();
     faceIds = cd->GetArray("ModelFaceID") ? cd->GetArray("ModelFaceID") : cd->GetArray("CellEntityIds");
   }
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  // Only polygons here, so cell c is polygon c; reading the cell array directly spares building
+  // the surface's cell links.
+  vtkCellArray* polys = surface->GetPolys();
+  const vtkIdType triangles = polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells();
+  mesh.triangles.reserve(triangles);
+  if (faceIds)
   {
-    surface->GetCellPoints(c, ids);
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    mesh.faceIds.reserve(triangles);
+  }
+  vtkIdType size;
+  const vtkIdType* ids;
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, size, ids);
+    for (vtkIdType k = 1; k + 1 < size; ++k)
     {
-      mesh.triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
+      mesh.triangles.push_back({ ids[0], ids[k], ids[k + 1] });
       if (faceIds)
       {
         mesh.faceIds.push_back(static_cast<int>(faceIds->GetComponent(c, 0)));

@@ -35,7 +35,7 @@ int KdTree::build(std::vector<int>& ids, int begin, int end, int depth)
   std::nth_element(ids.begin() + begin, ids.begin() + mid, ids.begin() + end,
     [&](int a, int b) { return Points[a][axis] < Points[b][axis]; });
   const int node = static_cast<int>(Nodes.size());
-  Nodes.push_back({ ids[mid], axis, -1, -1 });
+  Nodes.push_back({ ids[mid], axis, -1, -1, lo, hi });
   const int left = build(ids, begin, mid, depth + 1);
   const int right = build(ids, mid + 1, end, depth + 1);
   Nodes[node].left = left;
@@ -51,7 +51,7 @@ std::vector<int> KdTree::nearest(const Vec3& q, int k) const
     return {};
   }
   best.reserve(k + 1);
-  // Explicit stack: (node, squared distance from q to the node's half-space bound).
+  // Explicit stack: (node, a lower bound of the squared distance from q to its subtree).
   std::vector<std::pair<int, double>> stack;
   stack.reserve(64);
   stack.push_back({ Root, 0.0 });
@@ -79,8 +79,13 @@ std::vector<int> KdTree::nearest(const Vec3& q, int k) const
     const double diff = q[node.axis] - Points[node.point][node.axis];
     const int nearSide = diff < 0 ? node.left : node.right;
     const int farSide = diff < 0 ? node.right : node.left;
-    stack.push_back({ farSide, std::max(bound, diff * diff) });
-    stack.push_back({ nearSide, bound });
+    for (const int side : { farSide, nearSide })
+    {
+      if (side >= 0)
+      {
+        stack.push_back({ side, std::max(bound, boxDistance2(q, side)) });
+      }
+    }
   }
   std::sort_heap(best.begin(), best.end());
   std::vector<int> result;
@@ -90,6 +95,12 @@ std::vector<int> KdTree::nearest(const Vec3& q, int k) const
     result.push_back(entry.second);
   }
   return result;
+}
+
+double KdTree::boxDistance2(const Vec3& q, int n) const
+{
+  const Node& node = Nodes[n];
+  return (node.lo - q).cwiseMax(q - node.hi).cwiseMax(0.0).squaredNorm();
 }
 
 int KdTree::nearest(const Vec3& q) const

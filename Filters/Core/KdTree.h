@@ -15,7 +15,9 @@ using Vec3 = Eigen::Vector3d;
  * @class KdTree
  * @brief Static 3D k-d tree over a point set, for k-nearest-neighbour queries.
  *
- * Built once (O(n log n)); queries are read-only and safe from many threads.
+ * Built once (O(n log n)); queries are read-only and safe from many threads. Subtrees are
+ * pruned by their bounding boxes, not just their splitting planes: queries far from nearly
+ * collinear points (a vessel wall around its centerline samples) then stay logarithmic.
  */
 class KdTree
 {
@@ -37,7 +39,10 @@ private:
     int point = -1; // index into Points
     int axis = 0;
     int left = -1, right = -1;
+    Vec3 lo, hi; // bounding box of the subtree's points
   };
+  /** Squared distance from q to node n's bounding box (0 inside). */
+  double boxDistance2(const Vec3& q, int n) const;
   int build(std::vector<int>& ids, int begin, int end, int depth);
 
   std::vector<Vec3> Points;

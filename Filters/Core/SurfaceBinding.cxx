@@ -26,13 +26,21 @@ struct PlaneFit
 
 PlaneFit fitPlane(const SurfaceMesh& mesh, const std::vector<int>& triangles)
 {
+  // The face's points once each, in increasing order (sorting the distinct ones only).
+  std::vector<char> seen(mesh.points.size(), 0);
   std::vector<std::int64_t> ids;
   for (int t : triangles)
   {
-    ids.insert(ids.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+    for (auto id : mesh.triangles[t])
+    {
+      if (!seen[id])
+      {
+        seen[id] = 1;
+        ids.push_back(id);
+      }
+    }
   }
   std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   PlaneFit fit;
   for (auto id : ids)
   {
