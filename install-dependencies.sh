@@ -8,7 +8,7 @@ packages=(
   paraview paraview-dev python3-paraview python3-numpy
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5svg5-dev libqt5x11extras5-dev libqt5opengl5-dev
   qtxmlpatterns5-dev-tools libqt5xmlpatterns5-dev
-  libhdf5-openmpi-dev libnetcdf-dev libopenmpi-dev libgdal-dev libboost-dev
+  libhdf5-openmpi-dev libnetcdf-dev libopenmpi-dev openmpi-bin libgdal-dev libboost-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libtheora-dev libglew-dev libgl2ps-dev
   libutfcpp-dev libdouble-conversion-dev liblz4-dev liblzma-dev libeigen3-dev libexpat1-dev
   libfreetype-dev libjpeg-dev libpng-dev libtiff-dev zlib1g-dev libxml2-dev libx11-dev libxt-dev

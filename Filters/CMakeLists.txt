@@ -14,8 +14,8 @@ set(classes
 
 vtk_module_add_module(VesselMorph::Filters
   CLASSES ${classes}
-  SOURCES vtkVesselMorphConversion.cxx
-  PRIVATE_HEADERS vtkVesselMorphConversion.h vtkVesselMorphModel.h)
+  SOURCES vtkVesselMorphConversion.cxx vtkVesselMorphPieces.cxx
+  PRIVATE_HEADERS vtkVesselMorphConversion.h vtkVesselMorphModel.h vtkVesselMorphPieces.h)
 vtk_module_link(VesselMorph::Filters PRIVATE VesselMorphCore VesselMorphZeroD VesselMorphMeshingCore)
 
 # Debian's libexpat 2.5.0 backports reparse deferral together with the call that turns it off.

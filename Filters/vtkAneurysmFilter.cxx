@@ -22,7 +22,7 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   {
     p.center = where.point;
   }
-  result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, p);
+  result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, p, *model.Pieces);
   for (const auto& control : model.Tree.controlPoints())
   {
     // The control point's cross-section reaches into the sphere of influence.

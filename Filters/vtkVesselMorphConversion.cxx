@@ -219,15 +219,28 @@ vtkMTimeType contentTime(vtkPointSet* data)
   return time;
 }
 
-std::unique_ptr<vtkVesselMorphModel> buildMorphModel(
-  vtkPolyData* surface, vtkPointSet* centerlines, vtkDataArray* radius, const TreeOptions& options)
+std::unique_ptr<vtkVesselMorphModel> buildMorphModel(vtkPolyData* surface, vtkPointSet* centerlines,
+  vtkDataArray* radius, const TreeOptions& options, bool piece)
 {
   auto model = std::make_unique<vtkVesselMorphModel>();
-  model->Mesh = toSurfaceMesh(surface);
+  if (piece && !radius)
+  {
+    // A radius measured on one piece of the wall would differ from piece to piece.
+    throw InputError("the centerlines need a radius array (MaximumInscribedSphereRadius or Radius) when the "
+                     "surface is split across processes");
+  }
+  if (!piece || surface->GetNumberOfPoints() > 0)
+  {
+    model->Mesh = toSurfaceMesh(surface);
+  }
   model->Tree = buildVesselTree(centerlines, radius, &model->Mesh, options);
   model->Binding = SurfaceBinding::bind(model->Tree, model->Mesh);
-  model->Binding.checkFit(model->Tree);
-  model->Sections = std::make_unique<SectionIndex>(model->Tree, model->Binding, model->Mesh);
+  const auto& vertices = model->Binding.vertices();
+  if (!piece || std::any_of(vertices.begin(), vertices.end(), [](const auto& v) { return v.cap < 0 && v.branch >= 0; }))
+  {
+    model->Binding.checkFit(model->Tree);
+  }
+  model->Pieces = std::make_unique<Pieces>();
   model->CenterlinePoints.resize(centerlines->GetNumberOfPoints());
   for (vtkIdType i = 0; i < centerlines->GetNumberOfPoints(); ++i)
   {

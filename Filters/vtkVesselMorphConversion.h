@@ -59,10 +59,12 @@ vtkMTimeType contentTime(vtkPointSet* data);
 
 /**
  * The whole vessel model of a surface and its centerlines: tree, binding (checked to fit the
- * surface: units, centerline inside), section index, with what it was built from.
+ * surface: units, centerline inside), with what it was built from. A `piece`
+ * of a surface split across processes may be empty, and its centerlines (the whole tree) must
+ * then carry their radius.
  */
-std::unique_ptr<vtkVesselMorphModel> buildMorphModel(
-  vtkPolyData* surface, vtkPointSet* centerlines, vtkDataArray* radius, const TreeOptions& options);
+std::unique_ptr<vtkVesselMorphModel> buildMorphModel(vtkPolyData* surface, vtkPointSet* centerlines,
+  vtkDataArray* radius, const TreeOptions& options, bool piece = false);
 
 /**
  * The centerline place nearest to a point that a property (named in the message) gives; throws

@@ -3,7 +3,10 @@
 #include "LumenMorphs.h"
 #include "vtkVesselMorphConversion.h"
 #include "vtkVesselMorphModel.h"
+#include "vtkVesselMorphPieces.h"
 
+#include "vtkAppendFilter.h"
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -14,12 +17,14 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "vtkUnsignedCharArray.h"
@@ -46,7 +51,7 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, const std::vec
 
 /** Replaces point and cell normal arrays, when the input has them, by ones of the new shape. */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  const std::vector<Eigen::Vector3d>& points)
+  const std::vector<Eigen::Vector3d>& points, const vesselmorph::Pieces& pieces)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
   if (!pointNormals)
@@ -55,9 +60,8 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   }
   if (pointNormals && pointNormals->GetNumberOfComponents() == 3)
   {
-    vesselmorph::SurfaceMesh moved{ points, mesh.triangles, {} };
     const bool active = pointNormals == output->GetPointData()->GetNormals();
-    auto array = vectorArrayLike(pointNormals, vesselmorph::vertexNormals(moved));
+    auto array = vectorArrayLike(pointNormals, vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces));
     output->GetPointData()->AddArray(array); // same name: replaces the input's array
     if (active)
     {
@@ -93,6 +97,45 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
       output->GetCellData()->SetNormals(array);
     }
   }
+}
+
+/** The pieces of a point set on every process, appended (the whole data set on each). */
+vtkSmartPointer<vtkPointSet> gatherPieces(vtkMultiProcessController* controller, vtkPointSet* piece)
+{
+  std::vector<vtkSmartPointer<vtkDataObject>> gathered;
+  controller->AllGather(piece, gathered);
+  std::vector<vtkPointSet*> parts;
+  for (const auto& object : gathered)
+  {
+    auto* part = vtkPointSet::SafeDownCast(object);
+    if (part && part->GetNumberOfPoints() > 0)
+    {
+      parts.push_back(part);
+    }
+  }
+  if (parts.size() == 1)
+  {
+    return parts.front();
+  }
+  if (parts.empty())
+  {
+    return piece;
+  }
+  vtkSmartPointer<vtkAlgorithm> append;
+  if (vtkPolyData::SafeDownCast(piece))
+  {
+    append = vtkSmartPointer<vtkAppendPolyData>::New();
+  }
+  else
+  {
+    append = vtkSmartPointer<vtkAppendFilter>::New();
+  }
+  for (vtkPointSet* part : parts)
+  {
+    append->AddInputDataObject(part);
+  }
+  append->Update();
+  return vtkPointSet::SafeDownCast(append->GetOutputDataObject(0));
 }
 
 /** Turns every 3-component point array named like a direction (normals, tangents, binormals). */
@@ -288,6 +331,18 @@ int vtkVesselMorphFilter::RequestDataObject(
   return 1;
 }
 
+vtkMultiProcessController* vtkVesselMorphFilter::PiecesController(vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  const int pieces = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 && pieces == controller->GetNumberOfProcesses()
+    ? controller
+    : nullptr;
+}
+
 int vtkVesselMorphFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -303,20 +358,58 @@ int vtkVesselMorphFilter::RequestData(
                   "ParaView, Edit > Change Input).");
     return 0;
   }
+  // With the surface split across processes, every process works on the whole tree, and
+  // their pieces agree on every step (each one below is collective).
+  vtkMultiProcessController* controller = this->PiecesController(outputVector);
+  vtkSmartPointer<vtkPointSet> tree =
+    controller ? gatherPieces(controller, centerlines) : vtkSmartPointer<vtkPointSet>(centerlines);
+  vtkDataArray* radius = nullptr;
+  std::string failure;
+  bool rebuilt = false;
   try
   {
     vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
-    vtkDataArray* radius = vesselmorph::findRadiusArray(centerlines, selected ? selected->GetName() : nullptr);
+    radius = vesselmorph::findRadiusArray(tree, selected ? selected->GetName() : nullptr);
     const std::string radiusName = radius && radius->GetName() ? radius->GetName() : "";
-    if (!this->Model || this->Model->SurfaceTime != vesselmorph::contentTime(surface) ||
+    rebuilt = !this->Model || this->Model->SurfaceTime != vesselmorph::contentTime(surface) ||
       this->Model->CenterlinesTime != vesselmorph::contentTime(centerlines) || this->Model->RadiusArray != radiusName ||
-      this->Model->ControlPointSpacing != this->ControlPointSpacing)
+      this->Model->ControlPointSpacing != this->ControlPointSpacing;
+    if (controller)
+    {
+      rebuilt = vtkVesselMorphPieces::any(controller, rebuilt);
+    }
+    if (rebuilt)
     {
       this->Model.reset();
       vesselmorph::TreeOptions options;
       options.controlPointSpacing = this->ControlPointSpacing;
-      this->Model = vesselmorph::buildMorphModel(surface, centerlines, radius, options);
+      this->Model = vesselmorph::buildMorphModel(surface, tree, radius, options, controller != nullptr);
+      this->Model->CenterlinesTime = vesselmorph::contentTime(centerlines);
     }
+  }
+  catch (const vesselmorph::InputError& e)
+  {
+    failure = e.what();
+  }
+  if (controller && vtkVesselMorphPieces::any(controller, !failure.empty()) && failure.empty())
+  {
+    failure = "the piece of the surface on another process was refused (see its message)";
+  }
+  if (!failure.empty())
+  {
+    this->Model.reset();
+    vtkErrorMacro(<< failure);
+    output->Initialize();
+    centerlinesOutput->Initialize();
+    controlPointsOutput->Initialize();
+    return 0;
+  }
+  if (controller && rebuilt)
+  {
+    this->Model->Pieces = std::make_unique<vtkVesselMorphPieces>(controller, this->Model->Mesh);
+  }
+  try
+  {
     this->UpdateProgress(0.3);
     const vtkVesselMorphModel& model = *this->Model;
     vtkVesselMorphResult result;
@@ -348,30 +441,38 @@ int vtkVesselMorphFilter::RequestData(
     }
 
     output->ShallowCopy(surface);
-    vtkNew<vtkPoints> moved;
-    moved->SetDataType(surface->GetPoints()->GetDataType());
-    moved->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-    for (size_t i = 0; i < points.size(); ++i)
+    if (surface->GetPoints()) // (an empty piece may have none)
     {
-      moved->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+      vtkNew<vtkPoints> moved;
+      moved->SetDataType(surface->GetPoints()->GetDataType());
+      moved->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+      for (size_t i = 0; i < points.size(); ++i)
+      {
+        moved->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+      }
+      output->SetPoints(moved);
     }
-    output->SetPoints(moved);
-    recomputeNormals(output, model.Mesh, points);
+    recomputeNormals(output, model.Mesh, points, *model.Pieces);
 
-    centerlinesOutput->ShallowCopy(centerlines);
+    centerlinesOutput->ShallowCopy(tree);
     const auto& where = model.Tree.inputLocations();
-    const vtkIdType n = centerlines->GetNumberOfPoints();
+    const vtkIdType n = tree->GetNumberOfPoints();
     std::vector<vesselmorph::SectionChange> changes(n);
     if (result.CenterlinePoints.empty())
     {
-      changes = vesselmorph::sectionChanges(model.Tree, model.Binding, *model.Sections, where, model.Mesh, points);
+      if (!model.Sections)
+      {
+        this->Model->Sections = std::make_unique<vesselmorph::SectionIndex>(model.Tree, model.Binding, model.Mesh);
+      }
+      changes = vesselmorph::sectionChanges(
+        model.Tree, model.Binding, *model.Sections, where, model.Mesh, points, *model.Pieces);
     }
     else
     {
       // The skeleton itself moved, and its sections with it, rigidly: move the points and turn
       // the direction arrays; radii and areas stay.
       vtkNew<vtkPoints> skeleton;
-      skeleton->SetDataType(centerlines->GetPoints()->GetDataType());
+      skeleton->SetDataType(tree->GetPoints()->GetDataType());
       skeleton->SetNumberOfPoints(n);
       for (vtkIdType i = 0; i < n; ++i)
       {
@@ -380,7 +481,7 @@ int vtkVesselMorphFilter::RequestData(
       centerlinesOutput->SetPoints(skeleton);
       rotateDirectionArrays(centerlinesOutput->GetPointData(), result.CenterlineRotations);
     }
-    vtkDataArray* area = centerlines->GetPointData()->GetArray("CenterlineSectionArea");
+    vtkDataArray* area = tree->GetPointData()->GetArray("CenterlineSectionArea");
     auto oldRadius = [&](vtkIdType i) {
       return radius ? radius->GetComponent(i, 0) : model.Tree.radius(where[i].branch, where[i].s);
     };
@@ -393,6 +494,12 @@ int vtkVesselMorphFilter::RequestData(
     centerlinesOutput->GetPointData()->AddArray(newRadius);
     centerlinesOutput->GetPointData()->AddArray(newArea);
     this->FillControlPoints(model, result, controlPointsOutput);
+    if (controller && outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) != 0)
+    {
+      // The whole tree and its control points are output once, with piece 0.
+      centerlinesOutput->Initialize();
+      controlPointsOutput->Initialize();
+    }
   }
   catch (const vesselmorph::InputError& e)
   {

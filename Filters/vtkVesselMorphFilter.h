@@ -18,6 +18,12 @@
  *
  * The vessel tree and surface binding are built once per input and reused while only the
  * tool's parameters change. Subclasses compute the new surface points.
+ *
+ * Under MPI (pvbatch, pvserver) with one piece of the surface per process, every process
+ * gathers the whole centerlines, morphs its own piece, and combines what depends on other
+ * pieces (the aneurysm's nearest wall vertex and orientation, normals at vertices shared by
+ * pieces, section areas) over the processes: each piece is what the whole surface gives it.
+ * The morphed centerlines are output once, by piece 0.
  */
 #ifndef vtkVesselMorphFilter_h
 #define vtkVesselMorphFilter_h
@@ -36,6 +42,7 @@ struct vtkVesselMorphResult;
 
 class vtkDataSet;
 class vtkPolyData;
+class vtkMultiProcessController;
 
 class VESSELMORPHFILTERS_EXPORT vtkVesselMorphFilter : public vtkPolyDataAlgorithm
 {
@@ -98,6 +105,9 @@ protected:
   bool CheckQuality = false;
 
 private:
+  /** The controller whose processes hold one piece of the surface each, or null (one piece). */
+  static vtkMultiProcessController* PiecesController(vtkInformationVector* outputVector);
+
   vtkVesselMorphFilter(const vtkVesselMorphFilter&) = delete;
   void operator=(const vtkVesselMorphFilter&) = delete;
 

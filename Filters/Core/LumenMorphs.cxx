@@ -159,29 +159,36 @@ void validate(const AneurysmParameters& p)
   }
 }
 
-std::vector<Vec3> vertexNormals(const SurfaceMesh& mesh, int smoothing)
+std::vector<Vec3> vertexNormals(
+  const std::vector<Vec3>& points, const std::vector<Triangle>& triangles, int smoothing, const Pieces& pieces)
 {
-  std::vector<Vec3> normals(mesh.points.size(), Vec3::Zero());
-  for (const auto& tri : mesh.triangles)
+  std::vector<Vec3> normals(points.size(), Vec3::Zero());
+  for (const auto& tri : triangles)
   {
     // The cross product's length is twice the area: an area-weighted sum.
-    const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+    const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
     for (auto id : tri)
     {
       normals[id] += n;
     }
   }
+  pieces.sumShared(normals);
   for (int round = 0; round < smoothing; ++round)
   {
-    std::vector<Vec3> sum = normals;
-    for (const auto& tri : mesh.triangles)
+    // Sums over the triangles around each vertex, completed across pieces, then added.
+    std::vector<Vec3> ring(normals.size(), Vec3::Zero());
+    for (const auto& tri : triangles)
     {
       for (int k = 0; k < 3; ++k)
       {
-        sum[tri[k]] += normals[tri[(k + 1) % 3]].normalized() * normals[tri[k]].norm();
+        ring[tri[k]] += normals[tri[(k + 1) % 3]].normalized() * normals[tri[k]].norm();
       }
     }
-    normals.swap(sum);
+    pieces.sumShared(ring);
+    for (size_t i = 0; i < normals.size(); ++i)
+    {
+      normals[i] += ring[i];
+    }
   }
   for (auto& n : normals)
   {
@@ -191,18 +198,21 @@ std::vector<Vec3> vertexNormals(const SurfaceMesh& mesh, int smoothing)
   return normals;
 }
 
-std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh, const AneurysmParameters& p)
+std::vector<Vec3> applyAneurysm(
+  const SurfaceBinding& binding, const SurfaceMesh& mesh, const AneurysmParameters& p, const Pieces& pieces)
 {
   validate(p);
   const auto& vertices = binding.vertices();
-  double nearest = Infinity;
+  std::vector<double> nearestOfAll{ Infinity };
   for (size_t i = 0; i < mesh.points.size(); ++i)
   {
     if (vertices[i].cap < 0)
     {
-      nearest = std::min(nearest, (mesh.points[i] - p.center).norm());
+      nearestOfAll[0] = std::min(nearestOfAll[0], (mesh.points[i] - p.center).norm());
     }
   }
+  pieces.min(nearestOfAll);
+  const double nearest = nearestOfAll[0];
   if (!(nearest < p.radius))
   {
     std::ostringstream msg;
@@ -211,17 +221,18 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
     throw InputError(msg.str());
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
-  const auto normals = vertexNormals(mesh, 2);
+  const auto normals = vertexNormals(mesh.points, mesh.triangles, 2, pieces);
   // Outward is away from the centerline: surfaces from some tools are oriented inward.
-  double facing = 0.0;
+  std::vector<double> facing{ 0.0 };
   for (size_t i = 0; i < mesh.points.size(); ++i)
   {
     if (vertices[i].cap < 0 && vertices[i].branch >= 0)
     {
-      facing += normals[i].dot(mesh.points[i] - vertices[i].projection) > 0.0 ? 1.0 : -1.0;
+      facing[0] += normals[i].dot(mesh.points[i] - vertices[i].projection) > 0.0 ? 1.0 : -1.0;
     }
   }
-  const double outward = facing < 0.0 ? -1.0 : 1.0;
+  pieces.sum(facing);
+  const double outward = facing[0] < 0.0 ? -1.0 : 1.0;
   std::vector<Vec3> points = mesh.points;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -365,20 +376,25 @@ void SectionIndex::triangles(int branch, double s, double margin, std::vector<in
 
 std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
   const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& after)
+  const std::vector<Vec3>& after, const Pieces& pieces)
 {
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
   const auto& vertices = binding.vertices();
-  std::vector<std::pair<double, double>> movedRange(tree.branches().size(), { Infinity, -Infinity });
+  const size_t branches = tree.branches().size();
+  std::vector<double> movedFirst(branches, Infinity), movedLast(branches, -Infinity);
   for (size_t i = 0; i < vertices.size(); ++i)
   {
     if (vertices[i].branch >= 0 && after[i] != mesh.points[i])
     {
-      auto& range = movedRange[vertices[i].branch];
-      range = { std::min(range.first, vertices[i].s), std::max(range.second, vertices[i].s) };
+      movedFirst[vertices[i].branch] = std::min(movedFirst[vertices[i].branch], vertices[i].s);
+      movedLast[vertices[i].branch] = std::max(movedLast[vertices[i].branch], vertices[i].s);
     }
   }
-  std::vector<SectionChange> changes(where.size());
+  pieces.min(movedFirst);
+  pieces.max(movedLast);
+  // Section areas add up over the triangles cut, so over the pieces; nearest walls are minima.
+  std::vector<double> oldArea(where.size(), 0.0), newArea(where.size(), 0.0);
+  std::vector<double> oldNearest(where.size(), Infinity), newNearest(where.size(), Infinity);
   parallelFor(where.size(), [&](size_t first, size_t last) {
     std::vector<int> selected;
     for (size_t k = first; k < last; ++k)
@@ -389,8 +405,7 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
         continue;
       }
       const double r = tree.radius(loc.branch, loc.s);
-      const auto& range = movedRange[loc.branch];
-      if (loc.s + 2.0 * r < range.first || loc.s - 2.0 * r > range.second)
+      if (loc.s + 2.0 * r < movedFirst[loc.branch] || loc.s - 2.0 * r > movedLast[loc.branch])
       {
         continue;
       }
@@ -399,12 +414,22 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
       const Vec3 n = tree.tangent(loc.branch, loc.s);
       const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);
       const Section now = planeSection(after, mesh.triangles, selected, c, n);
-      if (old.area > 0.0 && now.area > 0.0 && std::isfinite(old.nearest) && old.nearest > 0.0)
-      {
-        changes[k] = { now.nearest / old.nearest, now.area / old.area };
-      }
+      oldArea[k] = old.area, newArea[k] = now.area;
+      oldNearest[k] = old.nearest, newNearest[k] = now.nearest;
     }
   });
+  pieces.sum(oldArea);
+  pieces.sum(newArea);
+  pieces.min(oldNearest);
+  pieces.min(newNearest);
+  std::vector<SectionChange> changes(where.size());
+  for (size_t k = 0; k < where.size(); ++k)
+  {
+    if (oldArea[k] > 0.0 && newArea[k] > 0.0 && std::isfinite(oldNearest[k]) && oldNearest[k] > 0.0)
+    {
+      changes[k] = { newNearest[k] / oldNearest[k], newArea[k] / oldArea[k] };
+    }
+  }
   return changes;
 }
 

@@ -2,6 +2,7 @@
 #define vesselmorph_LumenMorphs_h
 
 #include "MeshTopology.h"
+#include "Pieces.h"
 #include "SurfaceBinding.h"
 
 #include <vector>
@@ -78,10 +79,11 @@ void validate(const AneurysmParameters& p);
  * weight of the wall vertex nearest the centre. Caps stay.
  */
 std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  const AneurysmParameters& p);
+  const AneurysmParameters& p, const Pieces& pieces = Pieces());
 
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
-std::vector<Vec3> vertexNormals(const SurfaceMesh& mesh, int smoothing = 0);
+std::vector<Vec3> vertexNormals(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int smoothing = 0, const Pieces& pieces = Pieces());
 
 /** Triangles whose normal turns by more than 90 degrees from `before` to `after`. */
 int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after);
@@ -129,7 +131,7 @@ struct SectionChange
 };
 std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
   const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& after);
+  const std::vector<Vec3>& after, const Pieces& pieces = Pieces());
 }
 
 #endif

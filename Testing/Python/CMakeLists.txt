@@ -32,6 +32,17 @@ get_test_property(Python.TestIdealizedVessel ENVIRONMENT python_test_environment
 set_tests_properties(Batch.TestIdealizedVessel PROPERTIES
   TIMEOUT 300 SKIP_RETURN_CODE 125 ENVIRONMENT "${python_test_environment}")
 
+# The tools on a surface split across two MPI processes give what they give on the whole surface.
+# (OMPI_*: Open MPI refuses root, as in containers, and more processes than cores unless told.)
+find_program(VESSELMORPH_MPIEXEC NAMES mpiexec mpirun)
+if (VESSELMORPH_MPIEXEC)
+  add_test(NAME Batch.TestParallelMorphs
+    COMMAND "${VESSELMORPH_MPIEXEC}" -np 2 $<TARGET_FILE:ParaView::pvbatch> --mpi --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelMorphs.py")
+  set_tests_properties(Batch.TestParallelMorphs PROPERTIES
+    TIMEOUT 300 ENVIRONMENT "${python_test_environment};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif ()
+
 # Tests that open render windows take turns on the one X server (concurrent GLX windows under
 # Xvfb have aborted at window creation here).
 set_tests_properties(Python.TestRenderIdealizedVessel Python.TestRenderMorphs Python.TestTortuosity

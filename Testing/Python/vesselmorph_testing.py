@@ -48,7 +48,9 @@ def check_close(value, expected, tolerance, message):
           "%s: %.6g vs %.6g (tolerance %.3g)" % (message, value, expected, tolerance))
 
 
-def finish():
+def finish(exit_on_success=True):
+    """Exits 1 when a check failed, else 0; under mpiexec pvbatch, pass exit_on_success=False:
+    the script must end normally for the other processes to shut down."""
     # Views hold OpenGL contexts: release them before the interpreter tears down (under Xvfb a
     # late release fails with GLXBadContext and a non-zero exit).
     import paraview.simple as simple
@@ -59,7 +61,8 @@ def finish():
         print("%d check(s) failed" % len(_failures))
         sys.exit(1)
     print("all checks passed")
-    sys.exit(0)
+    if exit_on_success:
+        sys.exit(0)
 
 
 def fetch(proxy, port=0):
