@@ -15,7 +15,7 @@ struct vtkTortuosityWeights
   unsigned long Generation = 0;
   int BonesPerVertex = 0;
   double Exponent = 0.0;
-  std::vector<vesselmorph::VertexWeights> Weights;
+  vesselmorph::VertexWeights Weights;
 };
 
 /** The drag simulated so far, continued while the drag path only grows (a GUI drag). */

@@ -23,6 +23,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
@@ -446,10 +447,13 @@ int vtkVesselMorphFilter::RequestData(
       vtkNew<vtkPoints> moved;
       moved->SetDataType(surface->GetPoints()->GetDataType());
       moved->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-      for (size_t i = 0; i < points.size(); ++i)
-      {
-        moved->SetPoint(static_cast<vtkIdType>(i), points[i].data());
-      }
+      vtkDataArray* coordinates = moved->GetData();
+      vtkSMPTools::For(0, static_cast<vtkIdType>(points.size()), [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          coordinates->SetTuple(i, points[i].data());
+        }
+      });
       output->SetPoints(moved);
     }
     recomputeNormals(output, model.Mesh, points, *model.Pieces);

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -251,13 +252,18 @@ std::vector<Vec3> applyAneurysm(
 
 int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after)
 {
-  int count = 0;
-  for (const auto& tri : mesh.triangles)
-  {
-    const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
-    const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
-    count += n0.dot(n1) <= 0.0;
-  }
+  std::atomic<int> count{ 0 };
+  parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
+    int inverted = 0;
+    for (size_t t = begin; t < end; ++t)
+    {
+      const auto& tri = mesh.triangles[t];
+      const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+      const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
+      inverted += n0.dot(n1) <= 0.0;
+    }
+    count += inverted;
+  });
   return count;
 }
 

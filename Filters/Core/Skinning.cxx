@@ -8,7 +8,7 @@
 
 namespace vesselmorph
 {
-std::vector<VertexWeights> skinningWeights(const VesselTree& tree,
+VertexWeights skinningWeights(const VesselTree& tree,
   const SurfaceBinding& binding,
   const std::vector<Eigen::Vector3d>& points,
   int bonesPerVertex,
@@ -16,20 +16,26 @@ std::vector<VertexWeights> skinningWeights(const VesselTree& tree,
 {
   const auto& controls = tree.controlPoints();
   const auto& vertices = binding.vertices();
-  std::vector<VertexWeights> result(points.size());
+  VertexWeights result;
+  result.stride = std::max(1, bonesPerVertex);
+  result.counts.assign(points.size(), 0);
+  result.bones.assign(points.size() * result.stride, 0);
+  result.weights.assign(points.size() * result.stride, 0.0);
   parallelFor(points.size(),
     [&](size_t begin, size_t end)
     {
       for (size_t i = begin; i < end; ++i)
       {
         const auto& v = vertices[i];
-        auto& out = result[i];
+        int* bones = &result.bones[i * result.stride];
+        double* weights = &result.weights[i * result.stride];
         if (v.cap >= 0)
         {
           const int node = binding.caps()[v.cap].node;
           const auto& ids = tree.branchControlPoints(v.branch);
-          out.bones = { controls[ids.front()].node == node ? ids.front() : ids.back() };
-          out.weights = { 1.0 };
+          bones[0] = controls[ids.front()].node == node ? ids.front() : ids.back();
+          weights[0] = 1.0;
+          result.counts[i] = 1;
           continue;
         }
         // The nearest bones of the vertex's own branch (never those of a vessel that is near in
@@ -60,13 +66,13 @@ std::vector<VertexWeights> skinningWeights(const VesselTree& tree,
           {
             continue;
           }
-          out.bones.push_back(candidates[j].second);
-          out.weights.push_back(w);
+          bones[result.counts[i]] = candidates[j].second;
+          weights[result.counts[i]++] = w;
           sum += w;
         }
-        for (double& w : out.weights)
+        for (int j = 0; j < result.counts[i]; ++j)
         {
-          w /= sum;
+          weights[j] /= sum;
         }
       }
     });
@@ -95,7 +101,7 @@ DualQuaternion toDualQuaternion(const BoneTransform& bone)
 }
 
 std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
-  const std::vector<VertexWeights>& weights,
+  const VertexWeights& weights,
   const std::vector<BoneTransform>& bones,
   SkinningMethod method)
 {
@@ -108,9 +114,9 @@ std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
         for (size_t i = begin; i < end; ++i)
         {
           Eigen::Vector3d x = Eigen::Vector3d::Zero();
-          for (size_t j = 0; j < weights[i].bones.size(); ++j)
+          for (int j = 0; j < weights.count(i); ++j)
           {
-            x += weights[i].weights[j] * bones[weights[i].bones[j]].apply(points[i]);
+            x += weights.weight(i, j) * bones[weights.bone(i, j)].apply(points[i]);
           }
           result[i] = x;
         }
@@ -125,14 +131,14 @@ std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
       for (size_t i = begin; i < end; ++i)
       {
         Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
-        const auto& first = dq[weights[i].bones.front()].real;
-        for (size_t j = 0; j < weights[i].bones.size(); ++j)
+        const auto& first = dq[weights.bone(i, 0)].real;
+        for (int j = 0; j < weights.count(i); ++j)
         {
-          const auto& q = dq[weights[i].bones[j]];
+          const auto& q = dq[weights.bone(i, j)];
           // Blend in the hemisphere of the first bone: q and -q are the same rotation.
           const double sign = q.real.coeffs().dot(first.coeffs()) < 0.0 ? -1.0 : 1.0;
-          real += sign * weights[i].weights[j] * q.real.coeffs();
-          dual += sign * weights[i].weights[j] * q.dual.coeffs();
+          real += sign * weights.weight(i, j) * q.real.coeffs();
+          dual += sign * weights.weight(i, j) * q.dual.coeffs();
         }
         const double norm = real.norm();
         Eigen::Quaterniond r(real / norm), d(dual / norm);

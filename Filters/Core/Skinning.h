@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <vector>
 
 namespace vesselmorph
@@ -19,11 +20,20 @@ struct BoneTransform
   Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return rotation * (x - rest) + position; }
 };
 
-/** @brief The bones and weights of one vertex (weights sum to 1). */
+/**
+ * @brief The bones and weights of every vertex (a vertex's weights sum to 1), up to `stride`
+ * per vertex in flat arrays: a few bytes per bone, not two allocations per vertex.
+ */
 struct VertexWeights
 {
-  std::vector<int> bones;
-  std::vector<double> weights;
+  int stride = 0;
+  std::vector<std::uint8_t> counts; // bones of each vertex
+  std::vector<int> bones;           // stride per vertex
+  std::vector<double> weights;      // stride per vertex
+  size_t size() const { return counts.size(); }
+  int count(size_t vertex) const { return counts[vertex]; }
+  int bone(size_t vertex, int k) const { return bones[vertex * stride + k]; }
+  double weight(size_t vertex, int k) const { return weights[vertex * stride + k]; }
 };
 
 enum class SkinningMethod
@@ -40,12 +50,12 @@ enum class SkinningMethod
  * the lumen radius (d = hypot(ds, r/2)); a cap vertex takes the single control point of the
  * end its cap closes, so the cap moves rigidly.
  */
-std::vector<VertexWeights> skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
+VertexWeights skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
   const std::vector<Eigen::Vector3d>& points, int bonesPerVertex, double exponent);
 
 /** New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008). */
 std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
-  const std::vector<VertexWeights>& weights, const std::vector<BoneTransform>& bones, SkinningMethod method);
+  const VertexWeights& weights, const std::vector<BoneTransform>& bones, SkinningMethod method);
 }
 
 #endif

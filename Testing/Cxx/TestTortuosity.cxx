@@ -200,20 +200,20 @@ TEST(Skinning, WeightsArePartitionsOfUnityAndCapsUseOneBone)
   for (size_t i = 0; i < weights.size(); ++i)
   {
     double sum = 0.0;
-    for (double w : weights[i].weights)
+    for (int j = 0; j < weights.count(i); ++j)
     {
-      EXPECT_GE(w, 0.0);
-      sum += w;
+      EXPECT_GE(weights.weight(i, j), 0.0);
+      sum += weights.weight(i, j);
     }
     EXPECT_NEAR(sum, 1.0, 1e-12);
     if (t.binding.vertices()[i].cap >= 0)
     {
-      EXPECT_EQ(weights[i].bones.size(), 1u);
+      EXPECT_EQ(weights.count(i), 1);
     }
     else
     {
-      EXPECT_GE(weights[i].bones.size(), 1u);
-      EXPECT_LE(weights[i].bones.size(), 4u);
+      EXPECT_GE(weights.count(i), 1);
+      EXPECT_LE(weights.count(i), 4);
     }
   }
 }
