@@ -263,7 +263,7 @@ int vtkZeroDSimulationFilter::RequestData(
         {
           std::remove(partial.c_str()); // a partial file of ours, not whatever else holds the name
         }
-        throw vesselmorph::zerod::InputError("cannot write the 0D model to " + target);
+        throw vesselmorph::InputError("cannot write the 0D model to " + target);
       }
       if (std::rename(partial.c_str(), target.c_str()) != 0)
       {
