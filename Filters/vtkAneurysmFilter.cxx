@@ -9,6 +9,16 @@
 
 vtkStandardNewMacro(vtkAneurysmFilter);
 
+/** The outward wall normals of one model, kept while only the parameters change. */
+struct vtkAneurysmWall
+{
+  unsigned long Generation = 0;
+  std::vector<vesselmorph::Vec3> OutwardNormals;
+};
+
+vtkAneurysmFilter::vtkAneurysmFilter() = default;
+vtkAneurysmFilter::~vtkAneurysmFilter() = default;
+
 void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result)
 {
   vesselmorph::AneurysmParameters p;
@@ -22,7 +32,13 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   {
     p.center = where.point;
   }
-  result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, p, *model.Pieces);
+  if (!this->Wall || this->Wall->Generation != model.Generation)
+  {
+    this->Wall = std::make_unique<vtkAneurysmWall>();
+    this->Wall->Generation = model.Generation;
+    this->Wall->OutwardNormals = vesselmorph::outwardWallNormals(model.Binding, model.Mesh, *model.Pieces);
+  }
+  result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, this->Wall->OutwardNormals, p, *model.Pieces);
   for (const auto& control : model.Tree.controlPoints())
   {
     // The control point's cross-section reaches into the sphere of influence.
@@ -44,4 +60,5 @@ void vtkAneurysmFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Exponent: " << this->Exponent << "\n";
   os << indent << "Height: " << this->Height << "\n";
+  os << indent << "Wall normals: " << (this->Wall ? "computed" : "not yet") << "\n";
 }

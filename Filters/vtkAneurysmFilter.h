@@ -16,6 +16,10 @@
 
 #include "vtkVesselMorphFilter.h"
 
+#include <memory> // for std::unique_ptr
+
+struct vtkAneurysmWall;
+
 class VESSELMORPHFILTERS_EXPORT vtkAneurysmFilter : public vtkVesselMorphFilter
 {
 public:
@@ -55,8 +59,8 @@ public:
   ///@}
 
 protected:
-  vtkAneurysmFilter() = default;
-  ~vtkAneurysmFilter() override = default;
+  vtkAneurysmFilter();
+  ~vtkAneurysmFilter() override;
 
   void MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result) override;
   std::string FoldingAdvice() const override;
@@ -68,6 +72,8 @@ protected:
   double Height = 0.5;
 
 private:
+  std::unique_ptr<vtkAneurysmWall> Wall;
+
   vtkAneurysmFilter(const vtkAneurysmFilter&) = delete;
   void operator=(const vtkAneurysmFilter&) = delete;
 };

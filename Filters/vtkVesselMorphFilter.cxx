@@ -466,10 +466,10 @@ int vtkVesselMorphFilter::RequestData(
     {
       if (!model.Sections)
       {
-        this->Model->Sections = std::make_unique<vesselmorph::SectionIndex>(model.Tree, model.Binding, model.Mesh);
+        this->Model->Sections =
+          std::make_unique<vesselmorph::SectionMonitor>(model.Tree, model.Binding, model.Mesh, where);
       }
-      changes = vesselmorph::sectionChanges(
-        model.Tree, model.Binding, *model.Sections, where, model.Mesh, points, *model.Pieces);
+      changes = this->Model->Sections->changes(points, *model.Pieces);
     }
     else
     {

@@ -24,7 +24,7 @@ struct vtkVesselMorphModel
   vesselmorph::SurfaceMesh Mesh;
   vesselmorph::SurfaceBinding Binding;
   std::vector<vesselmorph::Vec3> CenterlinePoints; // the input centerline's points
-  std::unique_ptr<vesselmorph::SectionIndex> Sections; // built when first needed (not by Tortuosity)
+  std::unique_ptr<vesselmorph::SectionMonitor> Sections; // built when first needed (not by Tortuosity)
   /** How values combine over the pieces of a surface split across processes (one piece: not at all). */
   std::unique_ptr<vesselmorph::Pieces> Pieces;
   /** The input surface's quality, measured when a tool first checks its output. */

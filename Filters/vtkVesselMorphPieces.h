@@ -30,6 +30,7 @@ public:
   void min(std::vector<double>& values) const override;
   void max(std::vector<double>& values) const override;
   void sumShared(std::vector<Eigen::Vector3d>& values) const override;
+  bool split() const override { return true; }
 
   /** Whether the flag is set on any process. */
   static bool any(vtkMultiProcessController* controller, bool flag);

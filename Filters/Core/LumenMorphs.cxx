@@ -199,31 +199,10 @@ std::vector<Vec3> vertexNormals(
   return normals;
 }
 
-std::vector<Vec3> applyAneurysm(
-  const SurfaceBinding& binding, const SurfaceMesh& mesh, const AneurysmParameters& p, const Pieces& pieces)
+std::vector<Vec3> outwardWallNormals(const SurfaceBinding& binding, const SurfaceMesh& mesh, const Pieces& pieces)
 {
-  validate(p);
+  auto normals = vertexNormals(mesh.points, mesh.triangles, 2, pieces);
   const auto& vertices = binding.vertices();
-  std::vector<double> nearestOfAll{ Infinity };
-  for (size_t i = 0; i < mesh.points.size(); ++i)
-  {
-    if (vertices[i].cap < 0)
-    {
-      nearestOfAll[0] = std::min(nearestOfAll[0], (mesh.points[i] - p.center).norm());
-    }
-  }
-  pieces.min(nearestOfAll);
-  const double nearest = nearestOfAll[0];
-  if (!(nearest < p.radius))
-  {
-    std::ostringstream msg;
-    msg << "no wall vertex lies within Radius " << p.radius << " of Center (nearest at " << nearest
-        << "): increase Radius or move Center onto the vessel";
-    throw InputError(msg.str());
-  }
-  const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
-  const auto normals = vertexNormals(mesh.points, mesh.triangles, 2, pieces);
-  // Outward is away from the centerline: surfaces from some tools are oriented inward.
   std::vector<double> facing{ 0.0 };
   for (size_t i = 0; i < mesh.points.size(); ++i)
   {
@@ -233,18 +212,51 @@ std::vector<Vec3> applyAneurysm(
     }
   }
   pieces.sum(facing);
-  const double outward = facing[0] < 0.0 ? -1.0 : 1.0;
+  if (facing[0] < 0.0)
+  {
+    for (auto& n : normals)
+    {
+      n = -n;
+    }
+  }
+  return normals;
+}
+
+std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
+  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces)
+{
+  validate(p);
+  const auto& vertices = binding.vertices();
+  std::vector<double> nearestOfAll{ Infinity };
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+  {
+    if (vertices[i].cap < 0)
+    {
+      nearestOfAll[0] = std::min(nearestOfAll[0], (mesh.points[i] - p.center).squaredNorm());
+    }
+  }
+  pieces.min(nearestOfAll);
+  const double nearest = std::sqrt(nearestOfAll[0]);
+  if (!(nearest < p.radius))
+  {
+    std::ostringstream msg;
+    msg << "no wall vertex lies within Radius " << p.radius << " of Center (nearest at " << nearest
+        << "): increase Radius or move Center onto the vessel";
+    throw InputError(msg.str());
+  }
+  const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
   std::vector<Vec3> points = mesh.points;
+  const double radius2 = p.radius * p.radius;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
-      const double d = (mesh.points[i] - p.center).norm();
-      if (vertices[i].cap >= 0 || d >= p.radius)
+      const double d2 = (mesh.points[i] - p.center).squaredNorm();
+      if (vertices[i].cap >= 0 || d2 >= radius2)
       {
         continue;
       }
-      const double w = std::pow(1.0 - d / p.radius, p.exponent);
-      points[i] += (outward * p.height * w / wMax) * normals[i];
+      const double w = std::pow(1.0 - std::sqrt(d2) / p.radius, p.exponent);
+      points[i] += (p.height * w / wMax) * outwardNormals[i];
     }
   });
   return points;
@@ -270,26 +282,20 @@ int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after)
 namespace
 {
 /**
- * The triangles a section plane can cut span its place along the branch, give or take this
+ * The triangles a section plane can cut span its place along the branch, give or take a
  * fraction of the radius: the plane's normal is the smoothed tangent, while vertices project
- * onto the polyline's segments (and real meshes have triangles much longer than the point spacing).
+ * onto the polyline's segments (and real meshes have triangles much longer than the point
+ * spacing). The narrow margin is tried first: when its triangles close up around the place they
+ * are the section (the wide margin's extra triangles lie beside the plane), else the wide one is.
  */
-constexpr double SectionMargin = 0.5;
+constexpr double NarrowSectionMargin = 0.05;
+constexpr double WideSectionMargin = 0.5;
 
 /** Area and nearest wall distance of a plane section through c (normal n) of some triangles. */
-struct Section
-{
-  double area = 0.0;
-  double nearest = Infinity;
-  Vec3 gap = Vec3::Zero(); // sum of the oriented segments: zero when they close up
-  double perimeter = 0.0;
-  bool closed() const { return perimeter > 0.0 && gap.norm() <= 1e-6 * perimeter; }
-};
-
-Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+PlaneSection planeSection(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
   const std::vector<int>& selected, const Vec3& c, const Vec3& n)
 {
-  Section section;
+  PlaneSection section;
   for (int t : selected)
   {
     const auto& tri = triangles[t];
@@ -328,6 +334,30 @@ Section planeSection(const std::vector<Vec3>& points, const std::vector<Triangle
     section.nearest = std::min(section.nearest, (crossing[0] + u * ab - c).norm());
   }
   return section;
+}
+
+/** The section at a tree place: from the narrow span when `narrowFirst` and it closes up (then
+ * `wide` is false), else from the wide one. `selected` is scratch space. */
+PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, const std::vector<Vec3>& points,
+  const std::vector<Triangle>& triangles, int branch, double s, bool narrowFirst, std::vector<int>& selected,
+  bool& wide)
+{
+  const double r = tree.radius(branch, s);
+  const Vec3 c = tree.position(branch, s);
+  const Vec3 n = tree.tangent(branch, s);
+  if (narrowFirst)
+  {
+    index.triangles(branch, s, NarrowSectionMargin * r, selected);
+    const PlaneSection narrow = planeSection(points, triangles, selected, c, n);
+    if (narrow.closed())
+    {
+      wide = false;
+      return narrow;
+    }
+  }
+  wide = true;
+  index.triangles(branch, s, WideSectionMargin * r, selected);
+  return planeSection(points, triangles, selected, c, n);
 }
 }
 
@@ -380,17 +410,27 @@ void SectionIndex::triangles(int branch, double s, double margin, std::vector<in
   }
 }
 
-std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
-  const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& after, const Pieces& pieces)
+SectionMonitor::SectionMonitor(
+  const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh, std::vector<TreeLocation> where)
+  : Tree(tree)
+  , Binding(binding)
+  , Mesh(mesh)
+  , Index(tree, binding, mesh)
+  , Where(std::move(where))
+  , Rest(Where.size())
+  , RestState(Where.size(), 0)
+{
+}
+
+std::vector<SectionChange> SectionMonitor::changes(const std::vector<Vec3>& after, const Pieces& pieces)
 {
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
-  const auto& vertices = binding.vertices();
-  const size_t branches = tree.branches().size();
+  const auto& vertices = Binding.vertices();
+  const size_t branches = Tree.branches().size();
   std::vector<double> movedFirst(branches, Infinity), movedLast(branches, -Infinity);
   for (size_t i = 0; i < vertices.size(); ++i)
   {
-    if (vertices[i].branch >= 0 && after[i] != mesh.points[i])
+    if (vertices[i].branch >= 0 && after[i] != Mesh.points[i])
     {
       movedFirst[vertices[i].branch] = std::min(movedFirst[vertices[i].branch], vertices[i].s);
       movedLast[vertices[i].branch] = std::max(movedLast[vertices[i].branch], vertices[i].s);
@@ -398,38 +438,45 @@ std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceB
   }
   pieces.min(movedFirst);
   pieces.max(movedLast);
+  // A piece's share of a section never closes up: split surfaces always take the wide span,
+  // so that every piece cuts the triangles the whole surface would.
+  const bool narrowFirst = !pieces.split();
   // Section areas add up over the triangles cut, so over the pieces; nearest walls are minima.
-  std::vector<double> oldArea(where.size(), 0.0), newArea(where.size(), 0.0);
-  std::vector<double> oldNearest(where.size(), Infinity), newNearest(where.size(), Infinity);
-  parallelFor(where.size(), [&](size_t first, size_t last) {
+  std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
+  std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
+  parallelFor(Where.size(), [&](size_t first, size_t last) {
     std::vector<int> selected;
     for (size_t k = first; k < last; ++k)
     {
-      const auto& loc = where[k];
+      const auto& loc = Where[k];
       if (loc.branch < 0)
       {
         continue;
       }
-      const double r = tree.radius(loc.branch, loc.s);
+      const double r = Tree.radius(loc.branch, loc.s);
       if (loc.s + 2.0 * r < movedFirst[loc.branch] || loc.s - 2.0 * r > movedLast[loc.branch])
       {
         continue;
       }
-      index.triangles(loc.branch, loc.s, SectionMargin * r, selected);
-      const Vec3 c = tree.position(loc.branch, loc.s);
-      const Vec3 n = tree.tangent(loc.branch, loc.s);
-      const Section old = planeSection(mesh.points, mesh.triangles, selected, c, n);
-      const Section now = planeSection(after, mesh.triangles, selected, c, n);
-      oldArea[k] = old.area, newArea[k] = now.area;
-      oldNearest[k] = old.nearest, newNearest[k] = now.nearest;
+      bool wide = false;
+      if (!RestState[k])
+      {
+        Rest[k] = sectionAt(Tree, Index, Mesh.points, Mesh.triangles, loc.branch, loc.s, narrowFirst, selected, wide);
+        RestState[k] = wide ? 2 : 1;
+      }
+      // Where the rest section needed the wide span, so does the moved one.
+      const PlaneSection now = sectionAt(
+        Tree, Index, after, Mesh.triangles, loc.branch, loc.s, RestState[k] == 1, selected, wide);
+      oldArea[k] = Rest[k].area, newArea[k] = now.area;
+      oldNearest[k] = Rest[k].nearest, newNearest[k] = now.nearest;
     }
   });
   pieces.sum(oldArea);
   pieces.sum(newArea);
   pieces.min(oldNearest);
   pieces.min(newNearest);
-  std::vector<SectionChange> changes(where.size());
-  for (size_t k = 0; k < where.size(); ++k)
+  std::vector<SectionChange> changes(Where.size());
+  for (size_t k = 0; k < Where.size(); ++k)
   {
     if (oldArea[k] > 0.0 && newArea[k] > 0.0 && std::isfinite(oldNearest[k]) && oldNearest[k] > 0.0)
     {
@@ -447,11 +494,9 @@ std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& ind
     std::vector<int> selected;
     for (size_t k = first; k < last; ++k)
     {
-      const auto& loc = where[k];
-      const double r = tree.radius(loc.branch, loc.s);
-      index.triangles(loc.branch, loc.s, SectionMargin * r, selected);
-      const Section section = planeSection(mesh.points, mesh.triangles, selected,
-        tree.position(loc.branch, loc.s), tree.tangent(loc.branch, loc.s));
+      bool wide = false;
+      const PlaneSection section =
+        sectionAt(tree, index, mesh.points, mesh.triangles, where[k].branch, where[k].s, true, selected, wide);
       if (section.closed() && section.area != 0.0)
       {
         areas[k] = std::abs(section.area); // negative on inward-facing surfaces

@@ -5,6 +5,7 @@
 #include "Pieces.h"
 #include "SurfaceBinding.h"
 
+#include <limits>
 #include <vector>
 
 namespace vesselmorph
@@ -74,12 +75,20 @@ struct AneurysmParameters
 void validate(const AneurysmParameters& p);
 
 /**
- * New wall positions: vertices within R of the centre move along their smoothed,
- * area-weighted normal by height * w / w_max with w = (1 - |x - c| / R)^lambda, w_max the
+ * The rest wall's area-weighted normals smoothed by two rounds over each 1-ring, turned to point
+ * away from the centerline (surfaces from some tools are oriented inward): what an aneurysm
+ * moves vertices along, computed once per surface.
+ */
+std::vector<Vec3> outwardWallNormals(
+  const SurfaceBinding& binding, const SurfaceMesh& mesh, const Pieces& pieces = Pieces());
+
+/**
+ * New wall positions: vertices within R of the centre move along their outward wall normal
+ * (from outwardWallNormals) by height * w / w_max with w = (1 - |x - c| / R)^lambda, w_max the
  * weight of the wall vertex nearest the centre. Caps stay.
  */
 std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  const AneurysmParameters& p, const Pieces& pieces = Pieces());
+  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces());
 
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
 std::vector<Vec3> vertexNormals(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
@@ -129,9 +138,41 @@ struct SectionChange
   double radiusScale = 1.0; // nearest wall distance in the section
   double areaScale = 1.0;   // section area
 };
-std::vector<SectionChange> sectionChanges(const VesselTree& tree, const SurfaceBinding& binding,
-  const SectionIndex& index, const std::vector<TreeLocation>& where, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& after, const Pieces& pieces = Pieces());
+
+/** @brief A plane section of some wall triangles. */
+struct PlaneSection
+{
+  double area = 0.0;
+  double nearest = std::numeric_limits<double>::infinity(); // nearest wall distance from the centre
+  Vec3 gap = Vec3::Zero(); // sum of the oriented segments: zero when they close up
+  double perimeter = 0.0;
+  bool closed() const { return perimeter > 0.0 && gap.norm() <= 1e-6 * perimeter; }
+};
+
+/**
+ * @class SectionMonitor
+ * @brief The lumen sections at fixed tree places (the input centerline's points), measured on
+ * the rest surface once each (when a morph first moves the wall near them) and re-measured on
+ * each moved surface. Holds references to the tree, binding and mesh it is built from.
+ */
+class SectionMonitor
+{
+public:
+  SectionMonitor(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh,
+    std::vector<TreeLocation> where);
+
+  /** One change per place; places away from every moved vertex keep 1. Not thread-safe. */
+  std::vector<SectionChange> changes(const std::vector<Vec3>& after, const Pieces& pieces = Pieces());
+
+private:
+  const VesselTree& Tree;
+  const SurfaceBinding& Binding;
+  const SurfaceMesh& Mesh;
+  SectionIndex Index;
+  std::vector<TreeLocation> Where;
+  std::vector<PlaneSection> Rest;
+  std::vector<char> RestState; // 0 not measured yet, 1 closed from the narrow span, 2 needed the wide one
+};
 }
 
 #endif

@@ -30,6 +30,8 @@ public:
    * over every piece holding the vertex (the same sum, in the same order, on each of them).
    */
   virtual void sumShared(std::vector<Eigen::Vector3d>&) const {}
+  /** Whether the surface is split into more than one piece. */
+  virtual bool split() const { return false; }
 };
 }
 

@@ -67,26 +67,43 @@ long statusKiB(const char* field)
   return -1;
 }
 
-/** A straight tube of radius 1 and length 20 with about `target` vertices (m^2 * 20 / (2 pi)). */
-vtkSmartPointer<vtkIdealizedVesselSource> makeVessel(double target)
+/**
+ * A straight tube of radius 1 and length 20: its surface with about `target` vertices
+ * (m^2 * 20 / (2 pi)), its centerline as a 32-around tube's (a point every 0.2 radii), since real
+ * centerlines keep their spacing whatever the resolution of the surface meshed around them.
+ */
+struct Vessel
 {
-  auto vessel = vtkSmartPointer<vtkIdealizedVesselSource>::New();
-  vessel->SetLength(20.0);
-  vessel->SetResolution(static_cast<int>(std::lround(std::sqrt(target * 2.0 * 3.14159265358979 / 20.0))));
-  vessel->Update();
-  return vessel;
-}
+  explicit Vessel(double target)
+  {
+    for (vtkIdealizedVesselSource* source : { Surface.Get(), Centerline.Get() })
+    {
+      source->SetLength(20.0);
+    }
+    Surface->SetResolution(static_cast<int>(std::lround(std::sqrt(target * 2.0 * 3.14159265358979 / 20.0))));
+    Centerline->SetResolution(32);
+    Surface->Update();
+    Centerline->Update();
+  }
+  vtkAlgorithmOutput* surfacePort() { return Surface->GetOutputPort(0); }
+  vtkAlgorithmOutput* centerlinePort() { return Centerline->GetOutputPort(1); }
+  vtkPolyData* surface() { return Surface->GetOutput(0); }
+  vtkDataSet* centerline() { return vtkDataSet::SafeDownCast(Centerline->GetOutputDataObject(1)); }
+
+  vtkNew<vtkIdealizedVesselSource> Surface;
+  vtkNew<vtkIdealizedVesselSource> Centerline;
+};
 
 /** The three tools on one vessel, run once (model built), and the warp baseline. */
 struct Tools
 {
-  explicit Tools(vtkIdealizedVesselSource* vessel)
+  explicit Tools(Vessel& vessel)
   {
     for (vtkVesselMorphFilter* tool : { static_cast<vtkVesselMorphFilter*>(Stenosis),
            static_cast<vtkVesselMorphFilter*>(Aneurysm), static_cast<vtkVesselMorphFilter*>(Tortuosity) })
     {
-      tool->SetInputConnection(0, vessel->GetOutputPort(0));
-      tool->SetInputConnection(1, vessel->GetOutputPort(1));
+      tool->SetInputConnection(0, vessel.surfacePort());
+      tool->SetInputConnection(1, vessel.centerlinePort());
     }
     Stenosis->SetCenter(0, 0, 10);
     Stenosis->SetWidth(2.0);
@@ -100,7 +117,7 @@ struct Tools
     Tortuosity->Update();
 
     // The baseline: the stenosis's displacement, precomputed, applied by vtkWarpVector.
-    vtkPolyData* surface = vessel->GetOutput(0);
+    vtkPolyData* surface = vessel.surface();
     const vtkIdType n = surface->GetNumberOfPoints();
     vtkNew<vtkPolyData> displaced;
     displaced->ShallowCopy(surface);
@@ -145,8 +162,8 @@ void toolsBySize(int repetitions, double largest)
     {
       break;
     }
-    auto vessel = makeVessel(target);
-    const vtkIdType n = vessel->GetOutput(0)->GetNumberOfPoints();
+    Vessel vessel(target);
+    const vtkIdType n = vessel.surface()->GetNumberOfPoints();
     Tools tools(vessel);
     std::vector<double> tWarp, tStenosis, tAneurysm, tTortuosity, tFirst;
     for (int r = 1; r <= repetitions; ++r)
@@ -157,8 +174,8 @@ void toolsBySize(int repetitions, double largest)
       tTortuosity.push_back(seconds([&] { tools.tortuosity(r); }));
       tFirst.push_back(seconds([&] {
         vtkNew<vtkStenosisFilter> fresh;
-        fresh->SetInputConnection(0, vessel->GetOutputPort(0));
-        fresh->SetInputConnection(1, vessel->GetOutputPort(1));
+        fresh->SetInputConnection(0, vessel.surfacePort());
+        fresh->SetInputConnection(1, vessel.centerlinePort());
         fresh->SetCenter(0, 0, 10);
         fresh->Update();
       }));
@@ -187,7 +204,7 @@ void threadSpeedup(int repetitions, double size)
     std::printf("\n(no STDThread backend in this VTK: thread speedup not measured)\n");
     return;
   }
-  auto vessel = makeVessel(size);
+  Vessel vessel(size);
   Tools tools(vessel);
   const std::vector<std::pair<const char*, std::function<void(int)>>> cases = {
     { "warp baseline", [&](int r) { tools.warp(r); } },
@@ -196,7 +213,7 @@ void threadSpeedup(int repetitions, double size)
     { "tortuosity (100 steps)", [&](int r) { tools.tortuosity(r); } },
   };
   std::printf("\nSTDThread backend, %lld vertices; median of %d runs\n\n",
-    static_cast<long long>(vessel->GetOutput(0)->GetNumberOfPoints()), repetitions);
+    static_cast<long long>(vessel.surface()->GetNumberOfPoints()), repetitions);
   std::printf("| update | 1 thread (ms) | 2 threads (ms) | speedup |\n|---|---:|---:|---:|\n");
   for (const auto& [name, update] : cases)
   {
@@ -259,14 +276,14 @@ double distinctBytes(std::initializer_list<vtkDataSet*> datasets)
 int peakMemoryChild(double size)
 {
   const long before = statusKiB("VmRSS:");
-  auto vessel = makeVessel(size);
+  Vessel vessel(size);
   {
     std::ofstream clear("/proc/self/clear_refs");
     clear << "5"; // resets VmHWM to the current resident size
   }
   vtkNew<vtkTortuosityFilter> tortuosity;
-  tortuosity->SetInputConnection(0, vessel->GetOutputPort(0));
-  tortuosity->SetInputConnection(1, vessel->GetOutputPort(1));
+  tortuosity->SetInputConnection(0, vessel.surfacePort());
+  tortuosity->SetInputConnection(1, vessel.centerlinePort());
   tortuosity->SetHandlePosition(0, 0, 10);
   tortuosity->SetNumberOfSteps(100);
   tortuosity->SetTargetPosition(3, 0, 10);
@@ -274,8 +291,8 @@ int peakMemoryChild(double size)
   tortuosity->SetTargetPosition(3, 0.5, 10);
   tortuosity->Update();
   const long peak = statusKiB("VmHWM:");
-  const double input = distinctBytes({ vessel->GetOutput(0), vessel->GetOutput(1) });
-  const double all = distinctBytes({ vessel->GetOutput(0), vessel->GetOutput(1), tortuosity->GetOutput(0),
+  const double input = distinctBytes({ vessel.surface(), vessel.centerline() });
+  const double all = distinctBytes({ vessel.surface(), vessel.centerline(), tortuosity->GetOutput(0),
     tortuosity->GetCenterlinesOutput() });
   std::printf("%ld %ld %.0f %.0f\n", before, peak, input, all - input);
   return 0;

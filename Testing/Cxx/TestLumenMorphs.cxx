@@ -104,7 +104,7 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     s.areaReduction = p;
     s.width = 1.5;
     const auto after = applyStenosis(t.tree, t.binding, t.mesh, s);
-    const auto changes = sectionChanges(t.tree, t.binding, SectionIndex(t.tree, t.binding, t.mesh), { t.tree.closestPoint(Vec3(0, 0, 10)) }, t.mesh, after);
+    const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(Vec3(0, 0, 10)) }).changes(after);
     // The section between two rings meets vertices scaled slightly less: second order in the spacing.
     EXPECT_NEAR(changes[0].areaScale, 1.0 - p / 100.0, 5e-3 * (1.0 - p / 100.0));
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
@@ -127,7 +127,7 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
   a.radius = 3.0;
   a.exponent = 2.0;
   a.height = 0.7;
-  const auto after = applyAneurysm(t.binding, t.mesh, a);
+  const auto after = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.binding, t.mesh), a);
   double largest = 0.0;
   for (size_t i = 0; i < after.size(); ++i)
   {
@@ -141,7 +141,7 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
   EXPECT_NEAR(largest, 0.7, 1e-12);
   EXPECT_EQ(invertedTriangles(t.mesh, after), 0);
   // The central section grows by about ((r + H) / r)^2 (normals are smoothed, so a little less).
-  const auto changes = sectionChanges(t.tree, t.binding, SectionIndex(t.tree, t.binding, t.mesh), { t.tree.closestPoint(a.center) }, t.mesh, after);
+  const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(a.center) }).changes(after);
   EXPECT_NEAR(changes[0].areaScale, std::pow(1.7, 2), 0.05 * std::pow(1.7, 2));
 }
 
@@ -151,7 +151,7 @@ TEST(Aneurysm, RejectsASphereThatMissesTheWall)
   AneurysmParameters a;
   a.center = Vec3(0, 0, 10);
   a.radius = 0.5; // inside the lumen, touching no wall vertex
-  EXPECT_THROW(applyAneurysm(t.binding, t.mesh, a), InputError);
+  EXPECT_THROW(applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.binding, t.mesh), a), InputError);
   a.radius = -1.0;
   EXPECT_THROW(validate(a), InputError);
 }
@@ -164,7 +164,7 @@ TEST(Sections, AreaOfATubeSection)
   {
     x = Vec3(2.0 * x.x(), 2.0 * x.y(), x.z());
   }
-  const auto changes = sectionChanges(t.tree, t.binding, SectionIndex(t.tree, t.binding, t.mesh), { t.tree.closestPoint(Vec3(0, 0, 7.3)) }, t.mesh, scaled);
+  const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(Vec3(0, 0, 7.3)) }).changes(scaled);
   EXPECT_NEAR(changes[0].areaScale, 4.0, 1e-9);
   EXPECT_NEAR(changes[0].radiusScale, 2.0, 1e-9);
 }
