@@ -7,7 +7,10 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -33,6 +36,68 @@ void smpFor(std::size_t n, const RangeBody& body)
     body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
   });
 }
+}
+
+std::vector<Vec3> toVectors(vtkDataArray* array)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  std::vector<Vec3> values(n);
+  if (n == 0)
+  {
+    return values;
+  }
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
+  {
+    const double* raw = doubles->GetPointer(0);
+    std::copy(raw, raw + 3 * n, values.front().data());
+  }
+  else if (auto* floats = vtkFloatArray::SafeDownCast(array))
+  {
+    const float* raw = floats->GetPointer(0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      values[i] = Vec3(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]);
+    }
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      array->GetTuple(i, values[i].data());
+    }
+  }
+  return values;
+}
+
+void copyVectors(const std::vector<Vec3>& values, vtkDataArray* array)
+{
+  const vtkIdType n = static_cast<vtkIdType>(values.size());
+  if (n == 0)
+  {
+    return;
+  }
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
+  {
+    std::copy(values.front().data(), values.front().data() + 3 * n, doubles->GetPointer(0));
+    return;
+  }
+  auto* floats = vtkFloatArray::SafeDownCast(array);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      if (floats)
+      {
+        float* tuple = floats->GetPointer(3 * i);
+        tuple[0] = static_cast<float>(values[i].x());
+        tuple[1] = static_cast<float>(values[i].y());
+        tuple[2] = static_cast<float>(values[i].z());
+      }
+      else
+      {
+        array->SetTuple(i, values[i].data());
+      }
+    }
+  });
 }
 
 void useVtkSMPTools()
@@ -133,10 +198,9 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
   }
   SurfaceMesh mesh;
   const vtkIdType n = surface->GetNumberOfPoints();
-  mesh.points.resize(n);
+  mesh.points = toVectors(surface->GetPoints()->GetData());
   for (vtkIdType i = 0; i < n; ++i)
   {
-    surface->GetPoint(i, mesh.points[i].data());
     if (!mesh.points[i].allFinite())
     {
       throw InputError("surface point " + std::to_string(i) + " is not finite (NaN or Inf)");
@@ -156,19 +220,30 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
   {
     mesh.faceIds.reserve(triangles);
   }
-  vtkIdType size;
-  const vtkIdType* ids;
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, size, ids);
-    for (vtkIdType k = 1; k + 1 < size; ++k)
+  auto* intFaceIds = vtkIntArray::SafeDownCast(faceIds);
+  auto fanTriangulate = [&](const auto* offsets, const auto* connectivity) {
+    for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
     {
-      mesh.triangles.push_back({ ids[0], ids[k], ids[k + 1] });
-      if (faceIds)
+      const auto* ids = connectivity + offsets[c];
+      const vtkIdType size = offsets[c + 1] - offsets[c];
+      const int faceId = intFaceIds ? intFaceIds->GetValue(c) : faceIds ? static_cast<int>(faceIds->GetComponent(c, 0)) : 0;
+      for (vtkIdType k = 1; k + 1 < size; ++k)
       {
-        mesh.faceIds.push_back(static_cast<int>(faceIds->GetComponent(c, 0)));
+        mesh.triangles.push_back({ ids[0], ids[k], ids[k + 1] });
+        if (faceIds)
+        {
+          mesh.faceIds.push_back(faceId);
+        }
       }
     }
+  };
+  if (polys->IsStorage64Bit())
+  {
+    fanTriangulate(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
+  }
+  else
+  {
+    fanTriangulate(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
   }
   return mesh;
 }

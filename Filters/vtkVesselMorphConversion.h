@@ -25,6 +25,12 @@ namespace vesselmorph
 /** Makes the core's loops over points run through vtkSMPTools (its backend and thread count). */
 void useVtkSMPTools();
 
+/** The tuples of a 3-component array as vectors (fast for double and float arrays). */
+std::vector<Vec3> toVectors(vtkDataArray* array);
+
+/** Writes the vectors into a 3-component array of as many tuples (fast for double and float arrays). */
+void copyVectors(const std::vector<Vec3>& values, vtkDataArray* array);
+
 /**
  * The radius array of a centerline: `preferred` when given and present, else the first of
  * MaximumInscribedSphereRadius (SimVascular, VMTK), Radius (3D Slicer), or nullptr.

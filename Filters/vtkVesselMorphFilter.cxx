@@ -43,10 +43,7 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, const std::vec
   array->SetName(like->GetName());
   array->SetNumberOfComponents(3);
   array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    array->SetTuple(static_cast<vtkIdType>(i), values[i].data());
-  }
+  vesselmorph::copyVectors(values, array);
   return array;
 }
 
@@ -447,13 +444,7 @@ int vtkVesselMorphFilter::RequestData(
       vtkNew<vtkPoints> moved;
       moved->SetDataType(surface->GetPoints()->GetDataType());
       moved->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-      vtkDataArray* coordinates = moved->GetData();
-      vtkSMPTools::For(0, static_cast<vtkIdType>(points.size()), [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          coordinates->SetTuple(i, points[i].data());
-        }
-      });
+      vesselmorph::copyVectors(points, moved->GetData());
       output->SetPoints(moved);
     }
     recomputeNormals(output, model.Mesh, points, *model.Pieces);

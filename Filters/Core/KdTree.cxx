@@ -45,56 +45,55 @@ int KdTree::build(std::vector<int>& ids, int begin, int end, int depth)
 
 std::vector<int> KdTree::nearest(const Vec3& q, int k) const
 {
-  std::vector<std::pair<double, int>> best; // max-heap on distance
-  if (k <= 0 || Root < 0)
+  if (k <= 0)
   {
     return {};
   }
-  best.reserve(k + 1);
-  // Explicit stack: (node, a lower bound of the squared distance from q to its subtree).
-  std::vector<std::pair<int, double>> stack;
-  stack.reserve(64);
-  stack.push_back({ Root, 0.0 });
-  while (!stack.empty())
+  std::vector<int> ids(k);
+  std::vector<double> distances2(k);
+  ids.resize(this->nearest(q, k, ids.data(), distances2.data()));
+  return ids;
+}
+
+int KdTree::nearest(const Vec3& q, int k, int* ids, double* distances2) const
+{
+  int found = 0;
+  if (k > 0 && Root >= 0)
   {
-    auto [n, bound] = stack.back();
-    stack.pop_back();
-    if (n < 0 || (static_cast<int>(best.size()) == k && bound >= best.front().first))
+    search(Root, 0.0, q, k, found, ids, distances2);
+  }
+  return found;
+}
+
+void KdTree::search(int n, double bound, const Vec3& q, int k, int& found, int* ids, double* distances2) const
+{
+  // `bound`: a lower bound of the squared distance from q to the subtree's points.
+  if (found == k && bound >= distances2[k - 1])
+  {
+    return;
+  }
+  const Node& node = Nodes[n];
+  const double d2 = (Points[node.point] - q).squaredNorm();
+  if (found < k || d2 < distances2[k - 1])
+  {
+    // Insert in order of (distance, index), dropping the farthest when full.
+    int i = found < k ? found++ : k - 1;
+    for (; i > 0 && (distances2[i - 1] > d2 || (distances2[i - 1] == d2 && ids[i - 1] > node.point)); --i)
     {
-      continue;
+      distances2[i] = distances2[i - 1];
+      ids[i] = ids[i - 1];
     }
-    const Node& node = Nodes[n];
-    const double d2 = (Points[node.point] - q).squaredNorm();
-    if (static_cast<int>(best.size()) < k)
+    distances2[i] = d2;
+    ids[i] = node.point;
+  }
+  const double diff = q[node.axis] - Points[node.point][node.axis];
+  for (const int side : { diff < 0 ? node.left : node.right, diff < 0 ? node.right : node.left })
+  {
+    if (side >= 0)
     {
-      best.push_back({ d2, node.point });
-      std::push_heap(best.begin(), best.end());
-    }
-    else if (d2 < best.front().first)
-    {
-      std::pop_heap(best.begin(), best.end());
-      best.back() = { d2, node.point };
-      std::push_heap(best.begin(), best.end());
-    }
-    const double diff = q[node.axis] - Points[node.point][node.axis];
-    const int nearSide = diff < 0 ? node.left : node.right;
-    const int farSide = diff < 0 ? node.right : node.left;
-    for (const int side : { farSide, nearSide })
-    {
-      if (side >= 0)
-      {
-        stack.push_back({ side, std::max(bound, boxDistance2(q, side)) });
-      }
+      search(side, std::max(bound, boxDistance2(q, side)), q, k, found, ids, distances2);
     }
   }
-  std::sort_heap(best.begin(), best.end());
-  std::vector<int> result;
-  result.reserve(best.size());
-  for (const auto& entry : best)
-  {
-    result.push_back(entry.second);
-  }
-  return result;
 }
 
 double KdTree::boxDistance2(const Vec3& q, int n) const
@@ -105,7 +104,9 @@ double KdTree::boxDistance2(const Vec3& q, int n) const
 
 int KdTree::nearest(const Vec3& q) const
 {
-  const auto ids = nearest(q, 1);
-  return ids.empty() ? -1 : ids.front();
+  int id = -1;
+  double distance2;
+  nearest(q, 1, &id, &distance2);
+  return id;
 }
 }

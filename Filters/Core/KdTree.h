@@ -27,6 +27,11 @@ public:
 
   /** Indices of the (up to) k points nearest to q, nearest first. */
   std::vector<int> nearest(const Vec3& q, int k) const;
+  /**
+   * The same into the caller's arrays of k entries (no allocation): indices and squared
+   * distances, nearest first (ties by index). Returns how many were found.
+   */
+  int nearest(const Vec3& q, int k, int* ids, double* distances2) const;
   /** Index of the point nearest to q, or -1 when the tree is empty. */
   int nearest(const Vec3& q) const;
 
@@ -43,6 +48,7 @@ private:
   };
   /** Squared distance from q to node n's bounding box (0 inside). */
   double boxDistance2(const Vec3& q, int n) const;
+  void search(int n, double bound, const Vec3& q, int k, int& found, int* ids, double* distances2) const;
   int build(std::vector<int>& ids, int begin, int end, int depth);
 
   std::vector<Vec3> Points;

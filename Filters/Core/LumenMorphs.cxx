@@ -362,50 +362,87 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, const 
 }
 
 SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh)
-  : Spans(tree.branches().size())
-  , Widest(tree.branches().size(), 0.0)
+  : Branches(tree.branches().size())
 {
   const auto& vertices = binding.vertices();
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
-  {
-    const auto& tri = mesh.triangles[t];
-    for (int k = 0; k < 3; ++k)
+  // Calls `visit` with each triangle's span on each branch it touches, once; caps are not sections.
+  auto forEachSpan = [&](auto&& visit) {
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
     {
-      const auto& v = vertices[tri[k]];
-      if (v.cap >= 0 || v.branch < 0 || (k > 0 && vertices[tri[0]].branch == v.branch) ||
-        (k > 1 && vertices[tri[1]].branch == v.branch))
+      const auto& tri = mesh.triangles[t];
+      for (int k = 0; k < 3; ++k)
       {
-        continue; // caps are not sections; each branch once per triangle
-      }
-      Span span{ v.s, v.s, static_cast<int>(t) };
-      for (auto id : tri)
-      {
-        if (vertices[id].branch == v.branch)
+        const auto& v = vertices[tri[k]];
+        if (v.cap >= 0 || v.branch < 0 || (k > 0 && vertices[tri[0]].branch == v.branch) ||
+          (k > 1 && vertices[tri[1]].branch == v.branch))
         {
-          span.begin = std::min(span.begin, vertices[id].s);
-          span.end = std::max(span.end, vertices[id].s);
+          continue;
         }
+        Span span{ v.s, v.s, static_cast<int>(t) };
+        for (auto id : tri)
+        {
+          if (vertices[id].branch == v.branch)
+          {
+            span.begin = std::min(span.begin, vertices[id].s);
+            span.end = std::max(span.end, vertices[id].s);
+          }
+        }
+        visit(v.branch, span);
       }
-      Widest[v.branch] = std::max(Widest[v.branch], span.end - span.begin);
-      Spans[v.branch].push_back(span);
     }
-  }
-  for (auto& list : Spans)
+  };
+  // A counting sort into buckets of about four spans each: count, bucket sizes, then place.
+  std::vector<size_t> counts(Branches.size(), 0);
+  forEachSpan([&](int b, const Span&) { ++counts[b]; });
+  for (size_t b = 0; b < Branches.size(); ++b)
   {
-    std::sort(list.begin(), list.end());
+    auto& branch = Branches[b];
+    const size_t buckets = std::max<size_t>(1, counts[b] / 4);
+    const double length = tree.branches()[b].length();
+    branch.bucketWidth = length > 0.0 ? length / static_cast<double>(buckets) : 1.0;
+    branch.bucketStart.assign(buckets + 1, 0);
+    branch.spans.resize(counts[b]);
   }
+  forEachSpan([&](int b, const Span& span) {
+    auto& branch = Branches[b];
+    branch.widest = std::max(branch.widest, span.end - span.begin);
+    ++branch.bucketStart[branch.bucket(span.begin) + 1];
+  });
+  std::vector<std::vector<size_t>> next(Branches.size());
+  for (size_t b = 0; b < Branches.size(); ++b)
+  {
+    auto& start = Branches[b].bucketStart;
+    for (size_t k = 1; k < start.size(); ++k)
+    {
+      start[k] += start[k - 1];
+    }
+    next[b].assign(start.begin(), start.end() - 1);
+  }
+  forEachSpan([&](int b, const Span& span) {
+    auto& branch = Branches[b];
+    branch.spans[next[b][branch.bucket(span.begin)]++] = span;
+  });
+}
+
+size_t SectionIndex::BranchSpans::bucket(double s) const
+{
+  const double k = std::floor(s / bucketWidth);
+  const size_t last = bucketStart.size() - 2;
+  return k <= 0.0 ? 0 : std::min(last, static_cast<size_t>(k));
 }
 
 void SectionIndex::triangles(int branch, double s, double margin, std::vector<int>& out) const
 {
   out.clear();
-  const auto& list = Spans[branch];
-  auto it = std::lower_bound(list.begin(), list.end(), Span{ s - Widest[branch] - margin, 0.0, 0 });
-  for (; it != list.end() && it->begin <= s + margin; ++it)
+  const auto& spans = Branches[branch];
+  const double lo = s - spans.widest - margin, hi = s + margin;
+  const size_t first = spans.bucketStart[spans.bucket(lo)], last = spans.bucketStart[spans.bucket(hi) + 1];
+  for (size_t k = first; k < last; ++k)
   {
-    if (it->end >= s - margin)
+    const Span& span = spans.spans[k];
+    if (span.begin >= lo && span.begin <= hi && span.end >= s - margin)
     {
-      out.push_back(it->triangle);
+      out.push_back(span.triangle);
     }
   }
 }

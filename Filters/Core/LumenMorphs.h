@@ -98,9 +98,9 @@ std::vector<Vec3> vertexNormals(const std::vector<Vec3>& points, const std::vect
 int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after);
 
 /**
- * @brief Each wall triangle's arc-length span on each branch it touches, sorted: the triangles
- * that a section plane normal to the centerline can cut at a place are those spanning it.
- * Built once per surface binding.
+ * @brief Each wall triangle's arc-length span on each branch it touches, bucketed by where it
+ * begins: the triangles that a section plane normal to the centerline can cut at a place are
+ * those spanning it. Built once per surface binding, in linear time.
  */
 class SectionIndex
 {
@@ -114,10 +114,16 @@ private:
   {
     double begin, end;
     int triangle;
-    bool operator<(const Span& other) const { return begin < other.begin; }
   };
-  std::vector<std::vector<Span>> Spans;
-  std::vector<double> Widest;
+  struct BranchSpans
+  {
+    std::vector<Span> spans;        // by bucket of `begin`, then by triangle
+    std::vector<size_t> bucketStart; // spans of bucket b: [bucketStart[b], bucketStart[b + 1])
+    double bucketWidth = 1.0;
+    double widest = 0.0; // the longest span
+    size_t bucket(double s) const;
+  };
+  std::vector<BranchSpans> Branches;
 };
 
 /**

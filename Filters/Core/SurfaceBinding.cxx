@@ -132,6 +132,20 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
     }
     for (auto& [faceId, triangles] : faces)
     {
+      // A plane's triangle normals add up to its area; a vessel wall's nearly cancel out.
+      Vec3 normalSum = Vec3::Zero();
+      double area = 0.0;
+      for (int t : triangles)
+      {
+        const auto& tri = mesh.triangles[t];
+        const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+        normalSum += n;
+        area += n.norm();
+      }
+      if (!(normalSum.norm() > 0.5 * area))
+      {
+        continue;
+      }
       const PlaneFit fit = fitPlane(mesh, triangles);
       const End* end = nearestEnd(ends, fit.center);
       if (!end || !isPlanar(fit) || std::abs(fit.normal.dot(end->outward)) < 0.5)
@@ -227,7 +241,7 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
     for (size_t i = begin; i < end; ++i)
     {
       const TreeLocation loc = tree.closestPoint(mesh.points[i]);
-      binding.Vertices[i] = { loc.branch, loc.s, loc.point, loc.distance, -1 };
+      binding.Vertices[i] = { loc.branch, -1, loc.s, loc.point, loc.distance };
     }
   });
   for (size_t c = 0; c < binding.Caps.size(); ++c)

@@ -31,10 +31,10 @@ struct Cap
 struct VertexBinding
 {
   int branch = -1;
+  int cap = -1; // index into SurfaceBinding::caps(), -1 for wall vertices
   double s = 0.0;
   Vec3 projection = Vec3::Zero();
   double distance = 0.0;
-  int cap = -1; // index into SurfaceBinding::caps(), -1 for wall vertices
 };
 
 /**

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -786,23 +787,33 @@ void VesselTree::rebuildSearch()
 
 TreeLocation VesselTree::closestPoint(const Vec3& p) const
 {
+  // Samples lie a quarter radius apart: the nearest few reach every branch whose wall is near.
+  // Each of their segments and two more on either side is tried once, in order of branch and index.
+  constexpr int Nearest = 8, Reach = 2;
+  int samples[Nearest];
+  double distances2[Nearest];
+  const int found = Samples.nearest(p, Nearest, samples, distances2);
+  std::array<std::array<int, 3>, Nearest> ranges; // branch, first segment, last segment
+  for (int k = 0; k < found; ++k)
+  {
+    const auto [b, center] = SampleSegment[samples[k]];
+    const int last = static_cast<int>(Branches[b].points.size()) - 2;
+    ranges[k] = { b, std::max(0, center - Reach), std::min(last, center + Reach) };
+  }
+  std::sort(ranges.begin(), ranges.begin() + found);
   TreeLocation best;
   double bestScore = std::numeric_limits<double>::infinity();
-  // Samples lie a quarter radius apart: the nearest few reach every branch whose wall is near.
-  std::vector<std::pair<int, int>> tried;
-  tried.reserve(40);
-  for (int sample : Samples.nearest(p, 8))
+  int doneBranch = -1, doneUpTo = -1; // segments of doneBranch up to doneUpTo are tried
+  for (int k = 0; k < found; ++k)
   {
-    const auto [b, center] = SampleSegment[sample];
-    const auto& branch = Branches[b];
-    const int last = static_cast<int>(branch.points.size()) - 2;
-    for (int i = std::max(0, center - 2); i <= std::min(last, center + 2); ++i)
+    const auto [b, first, last] = ranges[k];
+    if (b != doneBranch)
     {
-      if (std::find(tried.begin(), tried.end(), std::make_pair(b, i)) != tried.end())
-      {
-        continue;
-      }
-      tried.push_back({ b, i });
+      doneBranch = b, doneUpTo = -1;
+    }
+    const auto& branch = Branches[b];
+    for (int i = std::max(first, doneUpTo + 1); i <= last; ++i)
+    {
       double t;
       const double d = std::sqrt(segmentDistance2(branch.points[i], branch.points[i + 1], p, t));
       const double r = (1 - t) * branch.radius[i] + t * branch.radius[i + 1];
@@ -816,6 +827,7 @@ TreeLocation VesselTree::closestPoint(const Vec3& p) const
         best.distance = d;
       }
     }
+    doneUpTo = std::max(doneUpTo, last);
   }
   return best;
 }
