@@ -76,13 +76,14 @@ void copyVectors(const std::vector<Vec3>& values, vtkDataArray* array)
   {
     return;
   }
-  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
-  {
-    std::copy(values.front().data(), values.front().data() + 3 * n, doubles->GetPointer(0));
-    return;
-  }
+  auto* doubles = vtkDoubleArray::SafeDownCast(array);
   auto* floats = vtkFloatArray::SafeDownCast(array);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    if (doubles)
+    {
+      std::copy(values[begin].data(), values[begin].data() + 3 * (end - begin), doubles->GetPointer(3 * begin));
+      return;
+    }
     for (vtkIdType i = begin; i < end; ++i)
     {
       if (floats)

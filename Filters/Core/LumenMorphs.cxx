@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <queue>
 #include <cstdint>
 #include <sstream>
@@ -115,21 +116,14 @@ std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& bi
 {
   validate(p);
   const TreeDistance along(tree, p.center);
-  std::vector<Vec3> points = mesh.points;
+  std::vector<Vec3> points(mesh.points.size()); // written in the parallel loop: its pages too
   const auto& vertices = binding.vertices();
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
       const auto& v = vertices[i];
-      if (v.cap >= 0 || v.branch < 0)
-      {
-        continue;
-      }
-      const double f = stenosisScale(along({ v.branch, v.s }), p);
-      if (f != 1.0)
-      {
-        points[i] = v.projection + f * (mesh.points[i] - v.projection);
-      }
+      const double f = v.cap >= 0 || v.branch < 0 ? 1.0 : stenosisScale(along({ v.branch, v.s }), p);
+      points[i] = f != 1.0 ? Vec3(v.projection + f * (mesh.points[i] - v.projection)) : mesh.points[i];
     }
   });
   return points;
@@ -245,11 +239,12 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
     throw InputError(msg.str());
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
-  std::vector<Vec3> points = mesh.points;
+  std::vector<Vec3> points(mesh.points.size()); // written in the parallel loop: its pages too
   const double radius2 = p.radius * p.radius;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
+      points[i] = mesh.points[i];
       const double d2 = (mesh.points[i] - p.center).squaredNorm();
       if (vertices[i].cap >= 0 || d2 >= radius2)
       {
@@ -465,14 +460,24 @@ std::vector<SectionChange> SectionMonitor::changes(const std::vector<Vec3>& afte
   const auto& vertices = Binding.vertices();
   const size_t branches = Tree.branches().size();
   std::vector<double> movedFirst(branches, Infinity), movedLast(branches, -Infinity);
-  for (size_t i = 0; i < vertices.size(); ++i)
-  {
-    if (vertices[i].branch >= 0 && after[i] != Mesh.points[i])
+  std::mutex merging;
+  parallelFor(vertices.size(), [&](size_t begin, size_t end) {
+    std::vector<double> first(branches, Infinity), last(branches, -Infinity);
+    for (size_t i = begin; i < end; ++i)
     {
-      movedFirst[vertices[i].branch] = std::min(movedFirst[vertices[i].branch], vertices[i].s);
-      movedLast[vertices[i].branch] = std::max(movedLast[vertices[i].branch], vertices[i].s);
+      if (vertices[i].branch >= 0 && after[i] != Mesh.points[i])
+      {
+        first[vertices[i].branch] = std::min(first[vertices[i].branch], vertices[i].s);
+        last[vertices[i].branch] = std::max(last[vertices[i].branch], vertices[i].s);
+      }
     }
-  }
+    const std::lock_guard<std::mutex> lock(merging);
+    for (size_t b = 0; b < branches; ++b)
+    {
+      movedFirst[b] = std::min(movedFirst[b], first[b]);
+      movedLast[b] = std::max(movedLast[b], last[b]);
+    }
+  });
   pieces.min(movedFirst);
   pieces.max(movedLast);
   // A piece's share of a section never closes up: split surfaces always take the wide span,
