@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numeric>
 #include <queue>
 #include <cstdint>
 #include <sstream>
@@ -357,38 +358,30 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, const 
 }
 
 SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh)
-  : Branches(tree.branches().size())
+  : Binding(binding)
+  , Mesh(mesh)
+  , Branches(tree.branches().size())
 {
   const auto& vertices = binding.vertices();
-  // Calls `visit` with each triangle's span on each branch it touches, once; caps are not sections.
-  auto forEachSpan = [&](auto&& visit) {
+  // Calls visit(triangle, branch) once for each branch a wall triangle touches (caps are not sections).
+  auto forEachBranch = [&](auto&& visit) {
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
     {
       const auto& tri = mesh.triangles[t];
       for (int k = 0; k < 3; ++k)
       {
         const auto& v = vertices[tri[k]];
-        if (v.cap >= 0 || v.branch < 0 || (k > 0 && vertices[tri[0]].branch == v.branch) ||
-          (k > 1 && vertices[tri[1]].branch == v.branch))
+        if (v.cap < 0 && v.branch >= 0 && !(k > 0 && vertices[tri[0]].branch == v.branch) &&
+          !(k > 1 && vertices[tri[1]].branch == v.branch))
         {
-          continue;
+          visit(static_cast<int>(t), v.branch);
         }
-        Span span{ v.s, v.s, static_cast<int>(t) };
-        for (auto id : tri)
-        {
-          if (vertices[id].branch == v.branch)
-          {
-            span.begin = std::min(span.begin, vertices[id].s);
-            span.end = std::max(span.end, vertices[id].s);
-          }
-        }
-        visit(v.branch, span);
       }
     }
   };
-  // A counting sort into buckets of about four spans each: count, bucket sizes, then place.
+  // A counting sort into buckets of about four triangles each: count, bucket sizes, then place.
   std::vector<size_t> counts(Branches.size(), 0);
-  forEachSpan([&](int b, const Span&) { ++counts[b]; });
+  forEachBranch([&](int, int b) { ++counts[b]; });
   for (size_t b = 0; b < Branches.size(); ++b)
   {
     auto& branch = Branches[b];
@@ -396,48 +389,65 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     const double length = tree.branches()[b].length();
     branch.bucketWidth = length > 0.0 ? length / static_cast<double>(buckets) : 1.0;
     branch.bucketStart.assign(buckets + 1, 0);
-    branch.spans.resize(counts[b]);
+    branch.triangles.resize(counts[b]);
   }
-  forEachSpan([&](int b, const Span& span) {
+  forEachBranch([&](int t, int b) {
+    double begin, end;
+    span(t, b, begin, end);
     auto& branch = Branches[b];
-    branch.widest = std::max(branch.widest, span.end - span.begin);
-    ++branch.bucketStart[branch.bucket(span.begin) + 1];
+    branch.widest = std::max(branch.widest, end - begin);
+    ++branch.bucketStart[bucket(b, begin) + 1];
   });
   std::vector<std::vector<size_t>> next(Branches.size());
   for (size_t b = 0; b < Branches.size(); ++b)
   {
     auto& start = Branches[b].bucketStart;
-    for (size_t k = 1; k < start.size(); ++k)
-    {
-      start[k] += start[k - 1];
-    }
+    std::partial_sum(start.begin(), start.end(), start.begin());
     next[b].assign(start.begin(), start.end() - 1);
   }
-  forEachSpan([&](int b, const Span& span) {
-    auto& branch = Branches[b];
-    branch.spans[next[b][branch.bucket(span.begin)]++] = span;
+  forEachBranch([&](int t, int b) {
+    double begin, end;
+    span(t, b, begin, end);
+    Branches[b].triangles[next[b][bucket(b, begin)]++] = t;
   });
 }
 
-size_t SectionIndex::BranchSpans::bucket(double s) const
+void SectionIndex::span(int t, int b, double& begin, double& end) const
 {
-  const double k = std::floor(s / bucketWidth);
-  const size_t last = bucketStart.size() - 2;
+  const auto& vertices = Binding.vertices();
+  begin = std::numeric_limits<double>::infinity(), end = -begin;
+  for (auto id : Mesh.triangles[t])
+  {
+    if (vertices[id].branch == b)
+    {
+      begin = std::min(begin, vertices[id].s);
+      end = std::max(end, vertices[id].s);
+    }
+  }
+}
+
+size_t SectionIndex::bucket(int b, double s) const
+{
+  const auto& branch = Branches[b];
+  const double k = std::floor(s / branch.bucketWidth);
+  const size_t last = branch.bucketStart.size() - 2;
   return k <= 0.0 ? 0 : std::min(last, static_cast<size_t>(k));
 }
 
-void SectionIndex::triangles(int branch, double s, double margin, std::vector<int>& out) const
+void SectionIndex::triangles(int b, double s, double margin, std::vector<int>& out) const
 {
   out.clear();
-  const auto& spans = Branches[branch];
-  const double lo = s - spans.widest - margin, hi = s + margin;
-  const size_t first = spans.bucketStart[spans.bucket(lo)], last = spans.bucketStart[spans.bucket(hi) + 1];
+  const auto& branch = Branches[b];
+  const double lo = s - branch.widest - margin, hi = s + margin;
+  const size_t first = branch.bucketStart[bucket(b, lo)], last = branch.bucketStart[bucket(b, hi) + 1];
   for (size_t k = first; k < last; ++k)
   {
-    const Span& span = spans.spans[k];
-    if (span.begin >= lo && span.begin <= hi && span.end >= s - margin)
+    double begin, end;
+    const int t = branch.triangles[k];
+    span(t, b, begin, end);
+    if (begin >= lo && begin <= hi && end >= s - margin)
     {
-      out.push_back(span.triangle);
+      out.push_back(t);
     }
   }
 }

@@ -98,9 +98,9 @@ std::vector<Vec3> vertexNormals(const std::vector<Vec3>& points, const std::vect
 int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after);
 
 /**
- * @brief Each wall triangle's arc-length span on each branch it touches, bucketed by where it
- * begins: the triangles that a section plane normal to the centerline can cut at a place are
- * those spanning it. Built once per surface binding, in linear time.
+ * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins:
+ * the triangles that a section plane normal to the centerline can cut at a place are those
+ * spanning it. Built once per surface binding, in linear time; holds references to both.
  */
 class SectionIndex
 {
@@ -110,20 +110,20 @@ public:
   void triangles(int branch, double s, double margin, std::vector<int>& out) const;
 
 private:
-  struct Span
+  /** Arc-length span of triangle t on branch b (over its vertices bound to b). */
+  void span(int t, int b, double& begin, double& end) const;
+  size_t bucket(int b, double s) const;
+
+  const SurfaceBinding& Binding;
+  const SurfaceMesh& Mesh;
+  struct BranchBuckets
   {
-    double begin, end;
-    int triangle;
-  };
-  struct BranchSpans
-  {
-    std::vector<Span> spans;        // by bucket of `begin`, then by triangle
-    std::vector<size_t> bucketStart; // spans of bucket b: [bucketStart[b], bucketStart[b + 1])
+    std::vector<int> triangles;      // by bucket of the span's begin, then by index
+    std::vector<size_t> bucketStart; // triangles of bucket k: [bucketStart[k], bucketStart[k + 1])
     double bucketWidth = 1.0;
     double widest = 0.0; // the longest span
-    size_t bucket(double s) const;
   };
-  std::vector<BranchSpans> Branches;
+  std::vector<BranchBuckets> Branches;
 };
 
 /**
