@@ -222,6 +222,12 @@ void pqCenterlinePointPropertyWidget::showControlPoints(bool visible)
 
 void pqCenterlinePointPropertyWidget::refreshControlPoints()
 {
+  if (this->Dragging)
+  {
+    // Every motion of a live drag updates the pipeline: the panel catches up when the drag ends,
+    // and the view renders once per motion (the handle's own render).
+    return;
+  }
   this->ControlPoints.update(this->proxy(), this->ControlPointsProperty);
   if (this->DragPathProperty && !this->Dragging)
   {
@@ -383,6 +389,32 @@ void pqCenterlinePointPropertyWidget::beginDrag()
   if (this->Dragging)
   {
     BEGIN_UNDO_SET(tr("Drag Control Point"));
+    this->setDragQuality(true);
+  }
+}
+
+void pqCenterlinePointPropertyWidget::setDragQuality(bool dragging)
+{
+  // FXAA costs a third of every frame with software OpenGL: the frames of a live drag go
+  // without it, and the frame that ends the drag has it again.
+  pqView* view = this->view();
+  if (!view || !view->getViewProxy()->GetProperty("UseFXAA"))
+  {
+    return;
+  }
+  SCOPED_UNDO_EXCLUDE();
+  vtkSMProxy* viewProxy = view->getViewProxy();
+  if (dragging && vtkSMPropertyHelper(viewProxy, "UseFXAA").GetAsInt() != 0)
+  {
+    this->FXAAOff = true;
+    vtkSMPropertyHelper(viewProxy, "UseFXAA").Set(0);
+    viewProxy->UpdateVTKObjects();
+  }
+  else if (!dragging && this->FXAAOff)
+  {
+    this->FXAAOff = false;
+    vtkSMPropertyHelper(viewProxy, "UseFXAA").Set(1);
+    viewProxy->UpdateVTKObjects();
   }
 }
 
@@ -421,6 +453,7 @@ void pqCenterlinePointPropertyWidget::endDrag()
     return;
   }
   this->Dragging = false;
+  this->setDragQuality(false);
   {
     // One trace entry per drag, with the whole recorded path.
     SM_SCOPED_TRACE(PropertiesModified).arg("proxy", this->proxy());

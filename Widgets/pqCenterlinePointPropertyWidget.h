@@ -70,6 +70,8 @@ private:
   void setHandle(const std::array<double, 3>& p);
   void pushAndUpdate();
   void showControlPoints(bool visible);
+  /** Interactive rendering quality during a live drag (true), the view's own after it. */
+  void setDragQuality(bool dragging);
 
   vtkSMProperty* GrabProperty = nullptr;
   vtkSMProperty* DragPathProperty = nullptr;
@@ -82,6 +84,7 @@ private:
   bool Selected = false;
   bool SeeThrough = false;      // the surface was made translucent to show the control points
   bool DepthPeelingOff = false; // and the view's depth peeling turned off for the while
+  bool FXAAOff = false;         // the view's FXAA is off for the frames of a live drag
   QPointer<pqPipelineSource> Source;
   QLabel* Status = nullptr;
   QTableWidget* Table = nullptr;

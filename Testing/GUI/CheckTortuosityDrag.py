@@ -47,6 +47,15 @@ check(int(np.asarray(after.PointData["Role"])[3]) == 1, "control point 3 is show
 check_close(float(np.linalg.norm(np.asarray(after.Points)[3] - np.asarray(after.PointData["RestPosition"])[3])), 0.0,
             1e-12, "the pinned control point is back at rest")
 
+# Three more motions continue the drag; each renders the view once (the handle's own frame,
+# showing the new step), besides the four frames of the press and the release (10 frames for
+# these motions when each motion rendered twice, doubling the cost of a live drag).
+continued = stages["continued"]
+steps = len(continued["DragPath"]) // 3 - len(path)
+check(steps == 3, "three more drag steps: %d" % steps)
+frames = continued["FramesRendered"]
+check(steps <= frames <= steps + 4, "one frame per drag motion: %d frames for %d motions" % (frames, steps))
+
 # The trace of the GUI session, replayed here, gives the same surface.
 namespace = {}
 exec(open(os.path.join(out, "GuiTortuosity1Trace.py")).read(), namespace)

@@ -4,13 +4,21 @@ import json
 import os
 
 from paraview import smtrace
-from paraview.simple import FindSource, OutputPort, SaveData
+from paraview.simple import FindSource, GetActiveView, OutputPort, SaveData
 
 OUTPUT = os.environ["VESSELMORPH_TEST_OUTPUT"]
 
 
 def start_trace():
     smtrace.start_trace()
+
+
+_frames = []
+
+
+def count_frames():
+    """Counts the frames the active 3D view renders from now on (see record)."""
+    GetActiveView().GetRenderWindow().AddObserver("EndEvent", lambda caller, event: _frames.append(event))
 
 
 def record(stage, tool="Tortuosity1"):
@@ -20,6 +28,7 @@ def record(stage, tool="Tortuosity1"):
     stages = json.load(open(path)) if os.path.exists(path) else {}
     stages[stage] = {name: list(proxy.GetPropertyValue(name)) for name in proxy.ListProperties()
                      if name in ("HandlePosition", "TargetPosition", "DragPath", "Center", "PinnedPointIds")}
+    stages[stage]["FramesRendered"] = len(_frames)
     json.dump(stages, open(path, "w"), indent=1)
 
 
