@@ -19,7 +19,7 @@ include("${ParaView_DIR}/ParaViewTesting.cmake")
 set(GUI_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(BASELINE_DIR "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
 set(gui_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
-foreach (session IN ITEMS TortuosityDrag MorphPanels)
+foreach (session IN ITEMS TortuosityDrag MorphPanels ZeroDChart)
   configure_file("Test${session}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/Test${session}.xml" @ONLY)
   set("Test${session}_USES_DIRECT_DATA" ON)
   paraview_add_client_tests(

@@ -34,3 +34,52 @@ def finish(tool="Tortuosity1"):
 
 def save_control_points(stage, tool="Tortuosity1"):
     SaveData(os.path.join(OUTPUT, "Gui%sControlPoints%s.vtp" % (tool, stage)), proxy=OutputPort(FindSource(tool), 2))
+
+
+def show_pressure_series(simulation="ZeroDSimulation1"):
+    """Leaves only the pressures (dyn/cm^2) drawn in the 0D chart, as a user would untick the
+    flows and the mmHg copies: the chart's axis then spans the pressure drop."""
+    from paraview.simple import GetDisplayProperties, GetViews, Render
+
+    chart = [view for view in GetViews() if view.GetXMLName() == "XYChartView"][0]
+    display = GetDisplayProperties(FindSource(simulation), view=chart)
+    series = display.GetProperty("SeriesVisibility").Available
+    display.SeriesVisibility = [name for name in series if name.startswith("Pressure ") and "mmHg" not in name]
+    Render(chart)
+
+
+def record_zerod_chart(stage, simulation="ZeroDSimulation1", morph="Stenosis1"):
+    """Appends to GuiZeroDChart.json, at this stage: where the chart sits in the layout, the
+    series the chart's own plots draw, the simulation's output table and the morph's severity;
+    saves the morphed centerlines the simulation ran on (for an independent estimate)."""
+    from paraview import servermanager
+    from paraview.simple import GetActiveView, GetLayout, GetViews
+
+    views = {view.GetXMLName(): view for view in GetViews()}
+    chart, render = views["XYChartView"], views["RenderView"]
+    layout = GetLayout(chart)
+    plots = {}
+    context_chart = chart.GetClientSideObject().GetContextItem()
+    for index in range(context_chart.GetNumberOfPlots()):
+        plot = context_chart.GetPlot(index)
+        table = plot.GetInput()
+        if plot.GetVisible() and table is not None:
+            # The plot's own Y column (input array 1 of its mapper), as the chart drew it.
+            column = plot.GetData().GetInputArrayToProcess(1, table)
+            plots[column.GetName()] = [column.GetValue(row) for row in range(column.GetNumberOfTuples())]
+    output = servermanager.Fetch(FindSource(simulation), idx=0)
+    table = {output.GetColumnName(c): [output.GetColumn(c).GetValue(row) for row in range(output.GetNumberOfRows())]
+             for c in range(output.GetNumberOfColumns())}
+    path = os.path.join(OUTPUT, "GuiZeroDChart.json")
+    stages = json.load(open(path)) if os.path.exists(path) else {}
+    stages[stage] = {
+        "split_direction": layout.GetSplitDirection(0),
+        "chart_location": layout.GetViewLocation(chart),
+        "render_view_location": layout.GetViewLocation(render),
+        "active_view": GetActiveView().GetXMLName(),
+        "chart_plots": plots,
+        "simulation_output": table,
+        "area_reduction": FindSource(morph).GetPropertyValue("AreaReduction"),
+    }
+    json.dump(stages, open(path, "w"), indent=1)
+    SaveData(os.path.join(OUTPUT, "GuiZeroDChartCenterlines%s.vtp" % stage), proxy=OutputPort(FindSource(morph), 1))
