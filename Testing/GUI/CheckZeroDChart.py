@@ -1,12 +1,14 @@
-"""After TestZeroDChart.xml: the 0D results sat in a line chart beside the 3D view, the chart drew
-the simulation's current output before and after the stenosis was made more severe, and the
-pressure drops it showed agree with the 0D builder's formulas recomputed here from the morphed
-centerlines and with a closed-form tube-plus-stenosis estimate."""
+"""After TestZeroDChart.xml: the 0D results sat in a line chart beside the 3D view; the chart drew
+the simulation's current output after each edit (the stenosis made more severe in the panel, the
+vessel bent with the Tortuosity handle), and the pressure drops it showed agree with the 0D
+builder's formulas recomputed here from the morphed centerlines and with closed-form estimates."""
 import json
 import math
 import os
 
 import numpy as np
+
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from vesselmorph_testing import OpenDataFile, check, check_close, fetch, finish, output_dir, require_plugin
 
@@ -46,12 +48,33 @@ def builder_drop(arc, radius, flow):
     return drop
 
 
-def closed_form_drop(area_reduction):
+def closed_form_drop(area_reduction, length=LENGTH):
     """Poiseuille drop of the whole tube plus the stenosis term with A0/As = 1 / (1 - p)."""
     healthy = math.pi * RADIUS ** 2
-    tube = 8.0 * VISCOSITY * LENGTH / (math.pi * RADIUS ** 4) * INFLOW
+    tube = 8.0 * VISCOSITY * length / (math.pi * RADIUS ** 4) * INFLOW
     stenosis = STENOSIS_KT * DENSITY / (2.0 * healthy ** 2) * (1.0 / (1.0 - area_reduction) - 1.0) ** 2 * INFLOW ** 2
     return tube + stenosis
+
+
+def arc_and_radius(path):
+    """Arc length and radius along the single-branch centerline, walked from the inlet (z = 0)."""
+    centerlines = fetch(OpenDataFile(path))
+    points = np.asarray(centerlines.Points)
+    neighbours = {i: [] for i in range(len(points))}
+    lines = centerlines.VTKObject.GetLines()
+    ids = vtk_to_numpy(lines.GetConnectivityArray())
+    offsets = vtk_to_numpy(lines.GetOffsetsArray())
+    for begin, end in zip(offsets[:-1], offsets[1:]):
+        for a, b in zip(ids[begin:end - 1], ids[begin + 1:end]):
+            neighbours[a].append(b)
+            neighbours[b].append(a)
+    ends = [i for i, n in neighbours.items() if len(n) == 1]
+    order = [min(ends, key=lambda i: points[i, 2])]
+    while len(order) < len(points):
+        order.append(next(n for n in neighbours[order[-1]] if len(order) < 2 or n != order[-2]))
+    steps = np.linalg.norm(np.diff(points[order], axis=0), axis=1)
+    radius = np.asarray(centerlines.PointData["MaximumInscribedSphereRadius"])[order]
+    return np.concatenate([[0.0], np.cumsum(steps)]), radius
 
 
 def inlet_outlet_drop(series):
@@ -64,8 +87,8 @@ def inlet_outlet_drop(series):
 require_plugin()
 out = output_dir()
 stages = json.load(open(os.path.join(out, "GuiZeroDChart.json")))
-drops = {}
-for stage in ("moderate", "severe"):
+drops, lengths = {}, {}
+for stage in ("moderate", "severe", "bent"):
     recorded = stages[stage]
     # The chart shares the layout with the 3D view, the two halves of one side-by-side split.
     check(recorded["split_direction"] == HORIZONTAL and
@@ -82,16 +105,15 @@ for stage in ("moderate", "severe"):
           "%s: every plotted series is the simulation's current output" % stage)
     drops[stage] = inlet_outlet_drop(plots)
 
-    centerlines = fetch(OpenDataFile(os.path.join(out, "GuiZeroDChartCenterlines%s.vtp" % stage)))
-    points = np.asarray(centerlines.Points)
-    order = np.argsort(points[:, 2])  # the idealized vessel's centerline runs straight up z
-    arc = points[order, 2] - points[order, 2].min()
-    radius = np.asarray(centerlines.PointData["MaximumInscribedSphereRadius"])[order]
+    arc, radius = arc_and_radius(os.path.join(out, "GuiZeroDChartCenterlines%s.vtp" % stage))
+    lengths[stage] = arc[-1]
     check_close(drops[stage], builder_drop(arc, radius, INFLOW), 0.01 * drops[stage],
                 "%s: the chart's drop is the builder's R Q + S Q^2 on the morphed centerlines" % stage)
     p = recorded["area_reduction"] / 100.0
-    check_close(drops[stage], closed_form_drop(p), 0.15 * closed_form_drop(p),
-                "%s (%.0f %%): the chart's drop against tube Poiseuille + stenosis term" % (stage, 100 * p))
+    estimate = closed_form_drop(p, arc[-1])
+    check_close(drops[stage], estimate, 0.15 * estimate,
+                "%s (%.0f %%, length %.2f): the chart's drop against tube Poiseuille + stenosis term" % (
+                    stage, 100 * p, arc[-1]))
 
 check(stages["severe"]["active_view"] == "RenderView", "the edit was applied with the 3D view active, not the chart")
 check(stages["moderate"]["area_reduction"] == 50.0 and stages["severe"]["area_reduction"] == 75.0,
@@ -102,4 +124,13 @@ check(drops["severe"] > 2.0 * drops["moderate"],
 expected_growth = closed_form_drop(0.75) - closed_form_drop(0.5)
 check_close(drops["severe"] - drops["moderate"], expected_growth, 0.05 * expected_growth,
             "the drop grew by the stenosis coefficient's change")
+
+# The drag bent the vessel without Apply: the centerline stretched with its lumen profile, so the
+# viscous (Poiseuille) part of the drop scales with the length; the stenosis term S Q^2 does not.
+check(lengths["bent"] > lengths["severe"] + 0.5,
+      "the drag lengthened the centerline: %.3f -> %.3f" % (lengths["severe"], lengths["bent"]))
+stenosis_term = closed_form_drop(0.75, 0.0)
+expected_growth = (drops["severe"] - stenosis_term) * (lengths["bent"] / lengths["severe"] - 1.0)
+check_close(drops["bent"] - drops["severe"], expected_growth, 0.15 * expected_growth,
+            "the chart updated after the drag: the viscous drop grew with the length")
 finish()

@@ -48,9 +48,9 @@ def show_pressure_series(simulation="ZeroDSimulation1"):
     Render(chart)
 
 
-def record_zerod_chart(stage, simulation="ZeroDSimulation1", morph="Stenosis1"):
+def record_zerod_chart(stage, simulation="ZeroDSimulation1", stenosis="Stenosis1"):
     """Appends to GuiZeroDChart.json, at this stage: where the chart sits in the layout, the
-    series the chart's own plots draw, the simulation's output table and the morph's severity;
+    series the chart's own plots draw, the simulation's output table and the stenosis severity;
     saves the morphed centerlines the simulation ran on (for an independent estimate)."""
     from paraview import servermanager
     from paraview.simple import GetActiveView, GetLayout, GetViews
@@ -79,7 +79,7 @@ def record_zerod_chart(stage, simulation="ZeroDSimulation1", morph="Stenosis1"):
         "active_view": GetActiveView().GetXMLName(),
         "chart_plots": plots,
         "simulation_output": table,
-        "area_reduction": FindSource(morph).GetPropertyValue("AreaReduction"),
+        "area_reduction": FindSource(stenosis).GetPropertyValue("AreaReduction"),
     }
     json.dump(stages, open(path, "w"), indent=1)
-    SaveData(os.path.join(OUTPUT, "GuiZeroDChartCenterlines%s.vtp" % stage), proxy=OutputPort(FindSource(morph), 1))
+    SaveData(os.path.join(OUTPUT, "GuiZeroDChartCenterlines%s.vtp" % stage), proxy=FindSource(simulation).Input)
