@@ -157,6 +157,32 @@ void pqCenterlinePointPropertyWidget::deselect()
   this->Superclass::deselect();
 }
 
+void pqCenterlinePointPropertyWidget::hideEvent(QHideEvent* event)
+{
+  // ParaView remembers the handle's rendered visibility, already off once the panel is
+  // deselected: remember whether the user wants the handle instead.
+  if (!this->HiddenWithPanel)
+  {
+    this->WidgetWanted = this->isWidgetVisible();
+    this->HiddenWithPanel = true;
+  }
+  this->Superclass::hideEvent(event);
+}
+
+void pqCenterlinePointPropertyWidget::showEvent(QShowEvent* event)
+{
+  this->Superclass::showEvent(event);
+  if (this->HiddenWithPanel)
+  {
+    this->HiddenWithPanel = false;
+    this->setWidgetVisible(this->WidgetWanted);
+    if (this->Selected)
+    {
+      this->showControlPoints(this->isWidgetVisible());
+    }
+  }
+}
+
 void pqCenterlinePointPropertyWidget::showControlPoints(bool visible)
 {
   auto* source = vtkSMSourceProxy::SafeDownCast(this->proxy());

@@ -20,6 +20,10 @@
  * the surface and centerlines follow the mouse, and the drag replays exactly from the state
  * file, undo/redo (one step per drag) and the Python trace. The control-point table pins and
  * unpins points (junctions and ends are pinned by the tool's own switches).
+ *
+ * The handle and control points come back with the tool's panel as the user left them (ParaView
+ * 5.11 alone would keep them hidden once another source's panel had been shown), so the tool
+ * stays editable after e.g. a ZeroDSimulation on its output was applied.
  */
 #ifndef pqCenterlinePointPropertyWidget_h
 #define pqCenterlinePointPropertyWidget_h
@@ -50,6 +54,10 @@ public:
 
 protected Q_SLOTS:
   void placeWidget() override;
+
+protected:
+  void hideEvent(QHideEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
 private Q_SLOTS:
   void pick(double x, double y, double z);
@@ -82,6 +90,8 @@ private:
   bool Selected = false;
   bool SeeThrough = false;      // the surface was made translucent to show the control points
   bool DepthPeelingOff = false; // and the view's depth peeling turned off for the while
+  bool HiddenWithPanel = false;  // the panel is hidden: WidgetWanted holds the user's choice
+  bool WidgetWanted = true;
   QPointer<pqPipelineSource> Source;
   QLabel* Status = nullptr;
   QTableWidget* Table = nullptr;
