@@ -3,8 +3,9 @@ records what the GUI did, for a pvpython check after the GUI exits."""
 import json
 import os
 
-from paraview import smtrace
-from paraview.simple import FindSource, OutputPort, SaveData
+from paraview import servermanager, smtrace
+from paraview.simple import (FindSource, GetActiveView, GetDisplayProperties, GetLayout, GetViews, OutputPort, Render,
+                             SaveData)
 
 OUTPUT = os.environ["VESSELMORPH_TEST_OUTPUT"]
 
@@ -39,8 +40,6 @@ def save_control_points(stage, tool="Tortuosity1"):
 def show_pressure_series(simulation="ZeroDSimulation1"):
     """Leaves only the pressures (dyn/cm^2) drawn in the 0D chart, as a user would untick the
     flows and the mmHg copies: the chart's axis then spans the pressure drop."""
-    from paraview.simple import GetDisplayProperties, GetViews, Render
-
     chart = [view for view in GetViews() if view.GetXMLName() == "XYChartView"][0]
     display = GetDisplayProperties(FindSource(simulation), view=chart)
     series = display.GetProperty("SeriesVisibility").Available
@@ -52,9 +51,6 @@ def record_zerod_chart(stage, simulation="ZeroDSimulation1", stenosis="Stenosis1
     """Appends to GuiZeroDChart.json, at this stage: where the chart sits in the layout, the
     series the chart's own plots draw, the simulation's output table and the stenosis severity;
     saves the morphed centerlines the simulation ran on (for an independent estimate)."""
-    from paraview import servermanager
-    from paraview.simple import GetActiveView, GetLayout, GetViews
-
     views = {view.GetXMLName(): view for view in GetViews()}
     chart, render = views["XYChartView"], views["RenderView"]
     layout = GetLayout(chart)
