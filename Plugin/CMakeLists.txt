@@ -1,4 +1,5 @@
-# GUI parts: the handle and sphere widgets, the toolbar and the input auto-connection.
+# GUI parts: the handle and sphere widgets, the toolbar, the input auto-connection and the 0D
+# chart's default series.
 paraview_plugin_add_property_widget(
   KIND GROUP_WIDGET
   TYPE "vesselmorph_centerline_point"
@@ -19,9 +20,14 @@ paraview_plugin_add_auto_start(
   CLASS_NAME pqVesselMorphCenterlinesBehavior
   INTERFACES behavior_interfaces
   SOURCES behavior_sources)
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqVesselMorphChartBehavior
+  INTERFACES chart_interfaces
+  SOURCES chart_sources)
 set(widgets_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Widgets")
-set(gui_interfaces ${widget_interfaces} ${sphere_interfaces} ${toolbar_interfaces} ${behavior_interfaces})
-set(gui_sources ${widget_sources} ${sphere_sources} ${toolbar_sources} ${behavior_sources}
+set(gui_interfaces ${widget_interfaces} ${sphere_interfaces} ${toolbar_interfaces} ${behavior_interfaces}
+  ${chart_interfaces})
+set(gui_sources ${widget_sources} ${sphere_sources} ${toolbar_sources} ${behavior_sources} ${chart_sources}
   "${widgets_dir}/pqVesselMorphControlPoints.cxx"
   "${widgets_dir}/pqVesselMorphControlPoints.h"
   "${widgets_dir}/pqAneurysmSpherePropertyWidget.cxx"
@@ -31,7 +37,9 @@ set(gui_sources ${widget_sources} ${sphere_sources} ${toolbar_sources} ${behavio
   "${widgets_dir}/pqVesselMorphToolBar.cxx"
   "${widgets_dir}/pqVesselMorphToolBar.h"
   "${widgets_dir}/pqVesselMorphCenterlinesBehavior.cxx"
-  "${widgets_dir}/pqVesselMorphCenterlinesBehavior.h")
+  "${widgets_dir}/pqVesselMorphCenterlinesBehavior.h"
+  "${widgets_dir}/pqVesselMorphChartBehavior.cxx"
+  "${widgets_dir}/pqVesselMorphChartBehavior.h")
 
 paraview_add_plugin(VesselMorph
   VERSION "${PROJECT_VERSION}"

@@ -16,6 +16,7 @@ from vesselmorph_testing import OpenDataFile, check, check_close, fetch, finish,
 VISCOSITY, DENSITY, INFLOW, STENOSIS_KT, STENOSIS_THRESHOLD = 0.04, 1.06, 5.0, 1.52, 0.1
 RADIUS, LENGTH = 1.0, 10.0  # the IdealizedVessel defaults
 HORIZONTAL = 2  # vtkSMViewLayoutProxy::HORIZONTAL: side by side
+DYN_PER_MMHG = 1333.22  # the conversion of the simulation's mmHg columns
 
 
 def builder_drop(arc, radius, flow):
@@ -78,10 +79,12 @@ def arc_and_radius(path):
 
 
 def inlet_outlet_drop(series):
-    """Last-time inlet minus outlet pressure of a table's (or the chart's) series."""
-    outlets = [name for name in series if name.startswith("Pressure OUTLET")]
+    """Last-time inlet minus outlet pressure (dyn/cm^2) of a table's (or the chart's) series,
+    in dyn/cm^2 or, when only those are there, in mmHg."""
+    unit, scale = ("Pressure ", 1.0) if "Pressure INFLOW" in series else ("Pressure (mmHg) ", DYN_PER_MMHG)
+    outlets = [name for name in series if name.startswith(unit + "OUTLET")]
     check(len(outlets) == 1, "one outlet pressure series: %s" % outlets)
-    return series["Pressure INFLOW"][-1] - series[outlets[0]][-1]
+    return scale * (series[unit + "INFLOW"][-1] - series[outlets[0]][-1])
 
 
 require_plugin()
@@ -96,10 +99,10 @@ for stage in ("moderate", "severe", "bent"):
           "%s: the chart is beside the 3D view (split %d, cells %d and %d)" % (
               stage, recorded["split_direction"], recorded["chart_location"], recorded["render_view_location"]))
     plots, table = recorded["chart_plots"], recorded["simulation_output"]
-    # Right after Apply the chart draws every column over Time; after the user kept only the
-    # pressures (dyn/cm^2), the update keeps that choice.
-    shown = [name for name in table if name != "Time" and (stage == "moderate" or
-                                                            name.startswith("Pressure ") and "mmHg" not in name)]
+    # Right after Apply the chart draws the pressures in mmHg (the plugin's default for 0D results);
+    # after the user chose the pressures in dyn/cm^2 instead, the updates keep that choice.
+    shown = [name for name in table if name.startswith("Pressure (mmHg) ")] if stage == "moderate" else [
+        name for name in table if name.startswith("Pressure ") and "mmHg" not in name]
     check(sorted(plots) == sorted(shown), "%s: the chart draws %s" % (stage, sorted(plots)))
     check(all(plots[name] == table[name] for name in plots),
           "%s: every plotted series is the simulation's current output" % stage)

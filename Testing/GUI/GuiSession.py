@@ -47,8 +47,8 @@ def save_control_points(stage, tool="Tortuosity1"):
 
 
 def show_pressure_series(simulation="ZeroDSimulation1"):
-    """Leaves only the pressures (dyn/cm^2) drawn in the 0D chart, as a user would untick the
-    flows and the mmHg copies: the chart's axis then spans the pressure drop."""
+    """Draws the pressures in dyn/cm^2 in the 0D chart instead of its default mmHg ones, as a
+    user would tick them in the display properties."""
     chart = [view for view in GetViews() if view.GetXMLName() == "XYChartView"][0]
     display = GetDisplayProperties(FindSource(simulation), view=chart)
     series = display.GetProperty("SeriesVisibility").Available
