@@ -74,18 +74,32 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   if (cellNormals && cellNormals->GetNumberOfComponents() == 3)
   {
     std::vector<Eigen::Vector3d> normals(output->GetNumberOfCells(), Eigen::Vector3d::Zero());
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+    if (mesh.triangles.size() == normals.size())
     {
-      output->GetCellPoints(c, ids);
-      // Newell's method: correct for any planar polygon.
-      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      // Only triangles: cell c is triangle c.
+      vtkSMPTools::For(0, static_cast<vtkIdType>(normals.size()), [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType c = begin; c < end; ++c)
+        {
+          const auto& tri = mesh.triangles[c];
+          normals[c] = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]).normalized();
+        }
+      });
+    }
+    else
+    {
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
       {
-        const auto& a = points[ids->GetId(k)];
-        const auto& b = points[ids->GetId((k + 1) % ids->GetNumberOfIds())];
-        normals[c] += a.cross(b);
+        output->GetCellPoints(c, ids);
+        // Newell's method: correct for any planar polygon.
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          const auto& a = points[ids->GetId(k)];
+          const auto& b = points[ids->GetId((k + 1) % ids->GetNumberOfIds())];
+          normals[c] += a.cross(b);
+        }
+        normals[c].normalize();
       }
-      normals[c].normalize();
     }
     const bool active = cellNormals == output->GetCellData()->GetNormals();
     auto array = vectorArrayLike(cellNormals, normals);
