@@ -90,5 +90,14 @@ for p in (50, 70):
     vt.check(out.GetNumberOfPoints() == real_before.GetNumberOfPoints() and
              vt.has_array(out, "CELLS", "ModelFaceID") and vt.has_array(out, "CELLS", "Normals"),
              "SimVascular demo: points and arrays (ModelFaceID, Normals) kept")
+    # The cell normals are the narrowed surface's own, not the input's (to the rounding of its
+    # float coordinates: the filter computes them before storing the points).
+    points, tris = np.asarray(out.Points), vt.triangles(out)
+    expected = np.cross(points[tris[:, 1]] - points[tris[:, 0]], points[tris[:, 2]] - points[tris[:, 0]])
+    expected /= np.linalg.norm(expected, axis=1)[:, None]
+    normals = np.asarray(out.CellData["Normals"])
+    vt.check_close(float(np.abs(normals - expected).max()), 0.0, 1e-4, "SimVascular demo: cell normals of the new shape")
+    vt.check(float(np.abs(np.asarray(real_before.CellData["Normals"]) - normals).max()) > 0.01,
+             "SimVascular demo: the narrowing turned some cell normals")
 
 vt.finish()
