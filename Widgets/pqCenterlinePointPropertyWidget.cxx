@@ -35,6 +35,21 @@ namespace
 constexpr int ControlPointsPort = 2;
 constexpr int PinnedRole = pqVesselMorphControlPoints::PINNED;
 constexpr int HandleRole = pqVesselMorphControlPoints::HANDLE;
+
+/**
+ * Turns a view's on/off setting off while `off` holds and back on after, when it was on:
+ * `turnedOff` remembers whether this widget turned it off.
+ */
+void suspendViewSetting(vtkSMProxy* view, const char* name, bool off, bool& turnedOff)
+{
+  if (!view->GetProperty(name) || off == turnedOff || (off && vtkSMPropertyHelper(view, name).GetAsInt() == 0))
+  {
+    return;
+  }
+  turnedOff = off;
+  vtkSMPropertyHelper(view, name).Set(off ? 0 : 1);
+  view->UpdateVTKObjects();
+}
 }
 
 pqCenterlinePointPropertyWidget::pqCenterlinePointPropertyWidget(
@@ -212,18 +227,7 @@ void pqCenterlinePointPropertyWidget::showControlPoints(bool visible)
   }
   // Depth peeling would triple the cost of every frame of a live drag (software rendering:
   // 150 ms instead of 70 on the SimVascular demo); one see-through surface blends well without.
-  if (visible && vtkSMPropertyHelper(viewProxy, "DepthPeeling").GetAsInt() != 0)
-  {
-    this->DepthPeelingOff = true;
-    vtkSMPropertyHelper(viewProxy, "DepthPeeling").Set(0);
-    viewProxy->UpdateVTKObjects();
-  }
-  else if (!visible && this->DepthPeelingOff)
-  {
-    this->DepthPeelingOff = false;
-    vtkSMPropertyHelper(viewProxy, "DepthPeeling").Set(1);
-    viewProxy->UpdateVTKObjects();
-  }
+  suspendViewSetting(viewProxy, "DepthPeeling", visible, this->DepthPeelingOff);
   if (!visible)
   {
     controller->Hide(source, ControlPointsPort, viewProxy);
@@ -423,24 +427,10 @@ void pqCenterlinePointPropertyWidget::setDragQuality(bool dragging)
 {
   // FXAA costs a third of every frame with software OpenGL: the frames of a live drag go
   // without it, and the frame that ends the drag has it again.
-  pqView* view = this->view();
-  if (!view || !view->getViewProxy()->GetProperty("UseFXAA"))
+  if (pqView* view = this->view())
   {
-    return;
-  }
-  SCOPED_UNDO_EXCLUDE();
-  vtkSMProxy* viewProxy = view->getViewProxy();
-  if (dragging && vtkSMPropertyHelper(viewProxy, "UseFXAA").GetAsInt() != 0)
-  {
-    this->FXAAOff = true;
-    vtkSMPropertyHelper(viewProxy, "UseFXAA").Set(0);
-    viewProxy->UpdateVTKObjects();
-  }
-  else if (!dragging && this->FXAAOff)
-  {
-    this->FXAAOff = false;
-    vtkSMPropertyHelper(viewProxy, "UseFXAA").Set(1);
-    viewProxy->UpdateVTKObjects();
+    SCOPED_UNDO_EXCLUDE();
+    suspendViewSetting(view->getViewProxy(), "UseFXAA", dragging, this->FXAAOff);
   }
 }
 
