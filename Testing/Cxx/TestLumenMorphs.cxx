@@ -168,3 +168,46 @@ TEST(Sections, AreaOfATubeSection)
   EXPECT_NEAR(changes[0].areaScale, 4.0, 1e-9);
   EXPECT_NEAR(changes[0].radiusScale, 2.0, 1e-9);
 }
+
+namespace
+{
+/** One piece of a split surface, as far as the section measurements can tell. */
+struct SplitPieces : Pieces
+{
+  bool split() const override { return true; }
+};
+}
+
+TEST(Sections, NarrowSpanGivesTheWideSpansSections)
+{
+  // Along a bent tube, an aneurysm (walls moved along the vessel too) and a stenosis: the
+  // sections cut from the narrow span where it closes up are those of the wide span.
+  auto t = tube(VesselShape::Curved);
+  std::vector<TreeLocation> where;
+  for (double s = 0.5; s < 20.0; s += 0.25)
+  {
+    where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
+  }
+  AneurysmParameters a;
+  a.center = t.tree.position(0, 8.0);
+  a.radius = 3.0;
+  a.height = 0.8;
+  StenosisParameters st;
+  st.center = { 0, 13.0 };
+  st.areaReduction = 70.0;
+  st.width = 1.0;
+  for (const auto& after : { applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.binding, t.mesh), a),
+         applyStenosis(t.tree, t.binding, t.mesh, st) })
+  {
+    const auto narrow = SectionMonitor(t.tree, t.binding, t.mesh, where).changes(after);
+    const auto wide = SectionMonitor(t.tree, t.binding, t.mesh, where).changes(after, SplitPieces());
+    int changed = 0;
+    for (size_t k = 0; k < where.size(); ++k)
+    {
+      EXPECT_NEAR(narrow[k].areaScale, wide[k].areaScale, 1e-12) << "s = " << where[k].s;
+      EXPECT_NEAR(narrow[k].radiusScale, wide[k].radiusScale, 1e-12) << "s = " << where[k].s;
+      changed += std::abs(narrow[k].areaScale - 1.0) > 0.05;
+    }
+    EXPECT_GT(changed, 8); // the morphs changed sections
+  }
+}
