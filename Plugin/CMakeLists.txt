@@ -30,6 +30,7 @@ set(gui_interfaces ${widget_interfaces} ${sphere_interfaces} ${toolbar_interface
 set(gui_sources ${widget_sources} ${sphere_sources} ${toolbar_sources} ${behavior_sources} ${chart_sources}
   "${widgets_dir}/pqVesselMorphControlPoints.cxx"
   "${widgets_dir}/pqVesselMorphControlPoints.h"
+  "${widgets_dir}/pqVesselMorphWidgetChoice.h"
   "${widgets_dir}/pqAneurysmSpherePropertyWidget.cxx"
   "${widgets_dir}/pqAneurysmSpherePropertyWidget.h"
   "${widgets_dir}/pqCenterlinePointPropertyWidget.cxx"

@@ -41,6 +41,18 @@ pqAneurysmSpherePropertyWidget::pqAneurysmSpherePropertyWidget(
 
 pqAneurysmSpherePropertyWidget::~pqAneurysmSpherePropertyWidget() = default;
 
+void pqAneurysmSpherePropertyWidget::hideEvent(QHideEvent* event)
+{
+  this->WidgetChoice.panelHidden(*this);
+  this->Superclass::hideEvent(event);
+}
+
+void pqAneurysmSpherePropertyWidget::showEvent(QShowEvent* event)
+{
+  this->Superclass::showEvent(event);
+  this->WidgetChoice.panelShown(*this);
+}
+
 bool pqAneurysmSpherePropertyWidget::snaps() const
 {
   return this->SnapProperty && this->CenterProperty && !this->ControlPoints.empty() &&

@@ -13,6 +13,7 @@
 
 #include "pqSpherePropertyWidget.h"
 #include "pqVesselMorphControlPoints.h"
+#include "pqVesselMorphWidgetChoice.h"
 
 #include <QPointer>
 
@@ -26,6 +27,10 @@ class pqAneurysmSpherePropertyWidget : public pqSpherePropertyWidget
 public:
   pqAneurysmSpherePropertyWidget(vtkSMProxy* proxy, vtkSMPropertyGroup* group, QWidget* parent = nullptr);
   ~pqAneurysmSpherePropertyWidget() override;
+
+protected:
+  void hideEvent(QHideEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
 private Q_SLOTS:
   void snapAfterDrag();
@@ -41,6 +46,7 @@ private:
   vtkSMProperty* ControlPointsProperty = nullptr;
   pqVesselMorphControlPoints ControlPoints;
   QPointer<pqPipelineSource> Source;
+  pqVesselMorphWidgetChoice WidgetChoice;
 };
 
 #endif

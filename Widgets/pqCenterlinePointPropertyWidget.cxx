@@ -174,27 +174,16 @@ void pqCenterlinePointPropertyWidget::deselect()
 
 void pqCenterlinePointPropertyWidget::hideEvent(QHideEvent* event)
 {
-  // ParaView remembers the handle's rendered visibility, already off once the panel is
-  // deselected: remember whether the user wants the handle instead.
-  if (!this->HiddenWithPanel)
-  {
-    this->WidgetWanted = this->isWidgetVisible();
-    this->HiddenWithPanel = true;
-  }
+  this->WidgetChoice.panelHidden(*this);
   this->Superclass::hideEvent(event);
 }
 
 void pqCenterlinePointPropertyWidget::showEvent(QShowEvent* event)
 {
   this->Superclass::showEvent(event);
-  if (this->HiddenWithPanel)
+  if (this->WidgetChoice.panelShown(*this) && this->Selected)
   {
-    this->HiddenWithPanel = false;
-    this->setWidgetVisible(this->WidgetWanted);
-    if (this->Selected)
-    {
-      this->showControlPoints(this->isWidgetVisible());
-    }
+    this->showControlPoints(this->isWidgetVisible());
   }
 }
 

@@ -30,6 +30,7 @@
 
 #include "pqInteractivePropertyWidget.h"
 #include "pqVesselMorphControlPoints.h"
+#include "pqVesselMorphWidgetChoice.h"
 
 #include <QPointer>
 #include <QVector>
@@ -93,8 +94,7 @@ private:
   bool SeeThrough = false;      // the surface was made translucent to show the control points
   bool DepthPeelingOff = false; // and the view's depth peeling turned off for the while
   bool FXAAOff = false;         // the view's FXAA is off for the frames of a live drag
-  bool HiddenWithPanel = false; // the panel is hidden: WidgetWanted holds the user's choice
-  bool WidgetWanted = true;
+  pqVesselMorphWidgetChoice WidgetChoice;
   QPointer<pqPipelineSource> Source;
   QLabel* Status = nullptr;
   QTableWidget* Table = nullptr;
