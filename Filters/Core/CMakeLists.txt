@@ -1,6 +1,6 @@
 # VesselMorphCore: the vessel model and morph mathematics, plain C++17 + Eigen, no VTK.
 add_library(VesselMorphCore STATIC
-  KdTree.cxx
+  SegmentSearch.cxx
   VesselTree.cxx
   SurfaceBinding.cxx
   IdealizedVessel.cxx

@@ -754,81 +754,41 @@ int VesselTree::numberOfEnds() const
 
 void VesselTree::rebuildSearch()
 {
-  // Samples no farther apart than a quarter of the local radius (or of the mean point spacing).
-  std::vector<Vec3> samples;
-  SampleSegment.clear();
-  double meanStep = 0.0;
-  size_t steps = 0;
-  for (const auto& branch : Branches)
-  {
-    meanStep += branch.length();
-    steps += branch.points.size() - 1;
-  }
-  meanStep /= std::max<size_t>(steps, 1);
+  std::vector<RadiusSegment> segments;
+  SearchSegment.clear();
   for (size_t b = 0; b < Branches.size(); ++b)
   {
     const auto& branch = Branches[b];
     for (size_t i = 0; i + 1 < branch.points.size(); ++i)
     {
-      const double length = branch.arc[i + 1] - branch.arc[i];
-      const double r = RadiusKnown ? std::min(branch.radius[i], branch.radius[i + 1]) : meanStep;
-      const double ratio = length / (0.25 * r);
-      const int pieces = std::isfinite(ratio) ? std::clamp(static_cast<int>(std::ceil(ratio)), 1, 1000) : 1;
-      for (int k = 0; k < pieces; ++k)
+      RadiusSegment segment{ branch.points[i], branch.points[i + 1] };
+      if (RadiusKnown)
       {
-        const double t = (k + 0.5) / pieces;
-        samples.push_back((1 - t) * branch.points[i] + t * branch.points[i + 1]);
-        SampleSegment.push_back({ static_cast<int>(b), static_cast<int>(i) });
+        segment.radiusA = branch.radius[i];
+        segment.radiusB = branch.radius[i + 1];
       }
+      segments.push_back(segment);
+      SearchSegment.push_back({ static_cast<int>(b), static_cast<int>(i) });
     }
   }
-  Samples = KdTree(std::move(samples));
+  Search = SegmentSearch(segments);
 }
 
 TreeLocation VesselTree::closestPoint(const Vec3& p) const
 {
-  // Samples lie a quarter radius apart: the nearest few reach every branch whose wall is near.
-  // Each of their segments and two more on either side is tried once, in order of branch and index.
-  constexpr int Nearest = 8, Reach = 2;
-  int samples[Nearest];
-  double distances2[Nearest];
-  const int found = Samples.nearest(p, Nearest, samples, distances2);
-  std::array<std::array<int, 3>, Nearest> ranges; // branch, first segment, last segment
-  for (int k = 0; k < found; ++k)
-  {
-    const auto [b, center] = SampleSegment[samples[k]];
-    const int last = static_cast<int>(Branches[b].points.size()) - 2;
-    ranges[k] = { b, std::max(0, center - Reach), std::min(last, center + Reach) };
-  }
-  std::sort(ranges.begin(), ranges.begin() + found);
   TreeLocation best;
-  double bestScore = std::numeric_limits<double>::infinity();
-  int doneBranch = -1, doneUpTo = -1; // segments of doneBranch up to doneUpTo are tried
-  for (int k = 0; k < found; ++k)
+  const SegmentSearch::Nearest nearest = Search.nearest(p);
+  if (nearest.segment < 0)
   {
-    const auto [b, first, last] = ranges[k];
-    if (b != doneBranch)
-    {
-      doneBranch = b, doneUpTo = -1;
-    }
-    const auto& branch = Branches[b];
-    for (int i = std::max(first, doneUpTo + 1); i <= last; ++i)
-    {
-      double t;
-      const double d = std::sqrt(segmentDistance2(branch.points[i], branch.points[i + 1], p, t));
-      const double r = (1 - t) * branch.radius[i] + t * branch.radius[i + 1];
-      const double score = RadiusKnown ? d / r : d;
-      if (score < bestScore)
-      {
-        bestScore = score;
-        best.branch = b;
-        best.s = branch.arc[i] + t * (branch.arc[i + 1] - branch.arc[i]);
-        best.point = branch.points[i] + t * (branch.points[i + 1] - branch.points[i]);
-        best.distance = d;
-      }
-    }
-    doneUpTo = std::max(doneUpTo, last);
+    return best;
   }
+  const auto [b, i] = SearchSegment[nearest.segment];
+  const auto& branch = Branches[b];
+  const double t = nearest.t;
+  best.branch = b;
+  best.s = branch.arc[i] + t * (branch.arc[i + 1] - branch.arc[i]);
+  best.point = branch.points[i] + t * (branch.points[i + 1] - branch.points[i]);
+  best.distance = nearest.distance;
   return best;
 }
 

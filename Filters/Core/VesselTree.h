@@ -2,9 +2,10 @@
 #define vesselmorph_VesselTree_h
 
 #include "InputError.h"
-#include "KdTree.h"
+#include "SegmentSearch.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <limits>
@@ -107,7 +108,10 @@ public:
   int numberOfEnds() const;
   bool hasRadius() const { return RadiusKnown; }
 
-  /** Closest point over the whole tree (radius-weighted: the smallest d/r wins when known). */
+  /**
+   * Closest point over the whole tree, radius-weighted when radii are known: the point of
+   * smallest d/r over every segment (ties to the lower branch, then segment).
+   */
   TreeLocation closestPoint(const Vec3& p) const;
   /** Closest point on one branch. */
   TreeLocation closestPointOnBranch(const Vec3& p, int branch) const;
@@ -140,9 +144,9 @@ private:
   std::vector<ControlPoint> Controls;
   std::vector<std::vector<int>> BranchControls;
   std::vector<TreeLocation> InputLocations;
-  // Dense samples of the tree for nearest-point queries.
-  KdTree Samples;
-  std::vector<std::pair<int, int>> SampleSegment; // (branch, segment) per sample
+  // Every segment of the tree, for nearest-point queries.
+  SegmentSearch Search;
+  std::vector<std::pair<int, int>> SearchSegment; // (branch, segment) per searched segment
 };
 }
 

@@ -1,6 +1,6 @@
 // Unit tests of the vessel model: merging centerline conventions, frames, control points.
 #include "IdealizedVessel.h"
-#include "KdTree.h"
+#include "SegmentSearch.h"
 #include "VesselTree.h"
 
 #include <gtest/gtest.h>
@@ -61,32 +61,53 @@ CenterlineInput overlappingPaths(double noise)
 }
 }
 
-TEST(KdTree, MatchesBruteForce)
+TEST(SegmentSearch, MatchesBruteForceByDistanceOverRadius)
 {
+  // A random polyline with radii from 0.1 to 2, queried near and far: the hierarchy's answer is
+  // the brute-force minimum of d / r (and of d with unit radii).
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-5, 5);
-  std::vector<Vec3> pts(500);
-  for (auto& p : pts)
+  std::uniform_real_distribution<double> u(-5, 5), radius(0.1, 2.0);
+  std::vector<Vec3> pts(300);
+  std::vector<double> radii(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i)
   {
-    p = Vec3(u(rng), u(rng), u(rng));
+    pts[i] = (i == 0 ? Vec3::Zero() : pts[i - 1]) + 0.2 * Vec3(u(rng), u(rng), u(rng));
+    radii[i] = radius(rng);
   }
-  KdTree tree(pts);
-  for (int q = 0; q < 100; ++q)
+  for (const bool weighted : { true, false })
   {
-    const Vec3 x(u(rng), u(rng), u(rng));
-    const auto found = tree.nearest(x, 5);
-    std::vector<double> d;
-    for (const auto& p : pts)
+    std::vector<RadiusSegment> segments;
+    for (size_t i = 0; i + 1 < pts.size(); ++i)
     {
-      d.push_back((p - x).norm());
+      segments.push_back({ pts[i], pts[i + 1], weighted ? radii[i] : 1.0, weighted ? radii[i + 1] : 1.0 });
     }
-    std::sort(d.begin(), d.end());
-    ASSERT_EQ(found.size(), 5u);
-    for (int k = 0; k < 5; ++k)
+    segments.push_back({ pts[5], pts[5] }); // degenerate
+    const SegmentSearch search(segments);
+    for (int q = 0; q < 400; ++q)
     {
-      EXPECT_NEAR((pts[found[k]] - x).norm(), d[k], 1e-12);
+      const Vec3 x = pts[q % pts.size()] + (q % 4 + 0.5) * Vec3(u(rng), u(rng), u(rng)) / 5.0;
+      double bestScore = std::numeric_limits<double>::infinity(), bestDistance = 0.0;
+      for (const auto& s : segments)
+      {
+        const Vec3 ab = s.b - s.a;
+        const double t = ab.squaredNorm() > 0 ? std::clamp((x - s.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double d = (s.a + t * ab - x).norm();
+        if (d / ((1 - t) * s.radiusA + t * s.radiusB) < bestScore)
+        {
+          bestScore = d / ((1 - t) * s.radiusA + t * s.radiusB);
+          bestDistance = d;
+        }
+      }
+      const auto found = search.nearest(x);
+      ASSERT_GE(found.segment, 0);
+      const auto& s = segments[found.segment];
+      const double r = (1 - found.t) * s.radiusA + found.t * s.radiusB;
+      EXPECT_NEAR(found.distance / r, bestScore, 1e-12 * (1 + bestScore));
+      EXPECT_NEAR(found.distance, bestDistance, 1e-9);
+      EXPECT_NEAR((s.a + found.t * (s.b - s.a) - x).norm(), found.distance, 1e-12);
     }
   }
+  EXPECT_EQ(SegmentSearch().nearest(Vec3::Zero()).segment, -1);
 }
 
 TEST(VesselTree, StraightTubeIsOneBranch)
