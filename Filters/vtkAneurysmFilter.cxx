@@ -36,7 +36,7 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   {
     this->Wall = std::make_unique<vtkAneurysmWall>();
     this->Wall->Generation = model.Generation;
-    this->Wall->OutwardNormals = vesselmorph::outwardWallNormals(model.Binding, model.Mesh, *model.Pieces);
+    this->Wall->OutwardNormals = vesselmorph::outwardWallNormals(model.Tree, model.Binding, model.Mesh, *model.Pieces);
   }
   result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, this->Wall->OutwardNormals, p, *model.Pieces);
   for (const auto& control : model.Tree.controlPoints())

@@ -124,7 +124,13 @@ std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& bi
     {
       const auto& v = vertices[i];
       const double f = v.cap >= 0 || v.branch < 0 ? 1.0 : stenosisScale(along({ v.branch, v.s }), p);
-      points[i] = f != 1.0 ? Vec3(v.projection + f * (mesh.points[i] - v.projection)) : mesh.points[i];
+      if (f == 1.0)
+      {
+        points[i] = mesh.points[i];
+        continue;
+      }
+      const Vec3 projection = tree.position(v.branch, v.s);
+      points[i] = projection + f * (mesh.points[i] - projection);
     }
   });
   return points;
@@ -194,16 +200,18 @@ std::vector<Vec3> vertexNormals(
   return normals;
 }
 
-std::vector<Vec3> outwardWallNormals(const SurfaceBinding& binding, const SurfaceMesh& mesh, const Pieces& pieces)
+std::vector<Vec3> outwardWallNormals(
+  const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh, const Pieces& pieces)
 {
   auto normals = vertexNormals(mesh.points, mesh.triangles, 2, pieces);
   const auto& vertices = binding.vertices();
   std::vector<double> facing{ 0.0 };
   for (size_t i = 0; i < mesh.points.size(); ++i)
   {
-    if (vertices[i].cap < 0 && vertices[i].branch >= 0)
+    const auto& v = vertices[i];
+    if (v.cap < 0 && v.branch >= 0)
     {
-      facing[0] += normals[i].dot(mesh.points[i] - vertices[i].projection) > 0.0 ? 1.0 : -1.0;
+      facing[0] += normals[i].dot(mesh.points[i] - tree.position(v.branch, v.s)) > 0.0 ? 1.0 : -1.0;
     }
   }
   pieces.sum(facing);

@@ -79,8 +79,8 @@ void validate(const AneurysmParameters& p);
  * away from the centerline (surfaces from some tools are oriented inward): what an aneurysm
  * moves vertices along, computed once per surface.
  */
-std::vector<Vec3> outwardWallNormals(
-  const SurfaceBinding& binding, const SurfaceMesh& mesh, const Pieces& pieces = Pieces());
+std::vector<Vec3> outwardWallNormals(const VesselTree& tree, const SurfaceBinding& binding,
+  const SurfaceMesh& mesh, const Pieces& pieces = Pieces());
 
 /**
  * New wall positions: vertices within R of the centre move along their outward wall normal

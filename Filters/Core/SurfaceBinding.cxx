@@ -125,26 +125,39 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
   std::vector<Cap> caps;
   if (!mesh.faceIds.empty())
   {
-    std::map<int, std::vector<int>> faces;
+    // A plane's triangle normals add up to its area; a vessel wall's nearly cancel out. Only
+    // the faces that pass this screen gather their triangles.
+    struct NormalSum
+    {
+      Vec3 vector = Vec3::Zero();
+      double area = 0.0;
+    };
+    std::map<int, NormalSum> sums;
+    auto face = sums.end(); // triangles of a face mostly come in runs
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
     {
-      faces[mesh.faceIds[t]].push_back(static_cast<int>(t));
-    }
-    for (auto& [faceId, triangles] : faces)
-    {
-      // A plane's triangle normals add up to its area; a vessel wall's nearly cancel out.
-      Vec3 normalSum = Vec3::Zero();
-      double area = 0.0;
-      for (int t : triangles)
+      if (face == sums.end() || face->first != mesh.faceIds[t])
       {
-        const auto& tri = mesh.triangles[t];
-        const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
-        normalSum += n;
-        area += n.norm();
+        face = sums.try_emplace(mesh.faceIds[t]).first;
       }
-      if (!(normalSum.norm() > 0.5 * area))
+      const auto& tri = mesh.triangles[t];
+      const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+      face->second.vector += n;
+      face->second.area += n.norm();
+    }
+    for (const auto& [faceId, sum] : sums)
+    {
+      if (!(sum.vector.norm() > 0.5 * sum.area))
       {
         continue;
+      }
+      std::vector<int> triangles;
+      for (size_t t = 0; t < mesh.triangles.size(); ++t)
+      {
+        if (mesh.faceIds[t] == faceId)
+        {
+          triangles.push_back(static_cast<int>(t));
+        }
       }
       const PlaneFit fit = fitPlane(mesh, triangles);
       const End* end = nearestEnd(ends, fit.center);
@@ -241,7 +254,7 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
     for (size_t i = begin; i < end; ++i)
     {
       const TreeLocation loc = tree.closestPoint(mesh.points[i]);
-      binding.Vertices[i] = { loc.branch, -1, loc.s, loc.point, loc.distance };
+      binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance };
     }
   });
   for (size_t c = 0; c < binding.Caps.size(); ++c)
@@ -259,7 +272,6 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
         v.cap = static_cast<int>(c);
         v.branch = b;
         v.s = s;
-        v.projection = node.position;
         v.distance = (mesh.points[id] - node.position).norm();
       }
     }
@@ -269,12 +281,22 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
 
 double SurfaceBinding::checkFit(const VesselTree& tree) const
 {
+  // A median of a few thousand evenly spread vertices tells a factor of 4 as well as all of them.
+  constexpr size_t Sampled = 8192;
   std::vector<double> ratios;
-  for (const auto& v : Vertices)
+  for (size_t stride = std::max<size_t>(1, Vertices.size() / Sampled); ratios.empty(); stride = 1)
   {
-    if (v.cap < 0 && v.branch >= 0)
+    for (size_t i = 0; i < Vertices.size(); i += stride)
     {
-      ratios.push_back(v.distance / tree.radius(v.branch, v.s));
+      const auto& v = Vertices[i];
+      if (v.cap < 0 && v.branch >= 0)
+      {
+        ratios.push_back(v.distance / tree.radius(v.branch, v.s));
+      }
+    }
+    if (stride == 1)
+    {
+      break;
     }
   }
   if (ratios.empty())

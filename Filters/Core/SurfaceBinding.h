@@ -32,9 +32,8 @@ struct VertexBinding
 {
   int branch = -1;
   int cap = -1; // index into SurfaceBinding::caps(), -1 for wall vertices
-  double s = 0.0;
-  Vec3 projection = Vec3::Zero();
-  double distance = 0.0;
+  double s = 0.0; // arc length of the closest tree point (the projection) along the branch
+  double distance = 0.0; // from the projection
 };
 
 /**

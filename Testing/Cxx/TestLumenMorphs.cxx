@@ -127,7 +127,7 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
   a.radius = 3.0;
   a.exponent = 2.0;
   a.height = 0.7;
-  const auto after = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.binding, t.mesh), a);
+  const auto after = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
   double largest = 0.0;
   for (size_t i = 0; i < after.size(); ++i)
   {
@@ -151,7 +151,7 @@ TEST(Aneurysm, RejectsASphereThatMissesTheWall)
   AneurysmParameters a;
   a.center = Vec3(0, 0, 10);
   a.radius = 0.5; // inside the lumen, touching no wall vertex
-  EXPECT_THROW(applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.binding, t.mesh), a), InputError);
+  EXPECT_THROW(applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a), InputError);
   a.radius = -1.0;
   EXPECT_THROW(validate(a), InputError);
 }
@@ -196,7 +196,7 @@ TEST(Sections, NarrowSpanGivesTheWideSpansSections)
   st.center = { 0, 13.0 };
   st.areaReduction = 70.0;
   st.width = 1.0;
-  for (const auto& after : { applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.binding, t.mesh), a),
+  for (const auto& after : { applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a),
          applyStenosis(t.tree, t.binding, t.mesh, st) })
   {
     const auto narrow = SectionMonitor(t.tree, t.binding, t.mesh, where).changes(after);
