@@ -36,6 +36,13 @@ void smpFor(std::size_t n, const RangeBody& body)
     body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
   });
 }
+
+/** Holds a reference to a VTK object for as long as memory borrowed from it is in use. */
+std::shared_ptr<const void> keepAlive(vtkObjectBase* object)
+{
+  object->Register(nullptr);
+  return std::shared_ptr<const void>(object, [](vtkObjectBase* kept) { kept->UnRegister(nullptr); });
+}
 }
 
 std::vector<Vec3> toVectors(vtkDataArray* array)
@@ -199,7 +206,18 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
   }
   SurfaceMesh mesh;
   const vtkIdType n = surface->GetNumberOfPoints();
-  mesh.points = toVectors(surface->GetPoints()->GetData());
+  // Double points, 64-bit triangles and int face ids are read in place (the model keeps them).
+  vtkDataArray* points = surface->GetPoints()->GetData();
+  auto* doublePoints = vtkDoubleArray::SafeDownCast(points);
+  if (doublePoints && doublePoints->GetNumberOfComponents() == 3)
+  {
+    mesh.points = SharedArray<Vec3>::borrow(
+      reinterpret_cast<const Vec3*>(doublePoints->GetPointer(0)), static_cast<size_t>(n), keepAlive(doublePoints));
+  }
+  else
+  {
+    mesh.points = toVectors(points);
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (!mesh.points[i].allFinite())
@@ -215,37 +233,85 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
   // Only polygons here, so cell c is polygon c; reading the cell array directly spares building
   // the surface's cell links.
   vtkCellArray* polys = surface->GetPolys();
-  const vtkIdType triangles = polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells();
-  mesh.triangles.reserve(triangles);
-  if (faceIds)
-  {
-    mesh.faceIds.reserve(triangles);
-  }
+  const vtkIdType cells = polys->GetNumberOfCells();
+  const vtkIdType triangles = polys->GetNumberOfConnectivityIds() - 2 * cells;
   auto* intFaceIds = vtkIntArray::SafeDownCast(faceIds);
-  auto fanTriangulate = [&](const auto* offsets, const auto* connectivity) {
-    for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  auto allTriangles = [&](const auto* offsets) {
+    for (vtkIdType c = 0; c < cells; ++c)
     {
-      const auto* ids = connectivity + offsets[c];
-      const vtkIdType size = offsets[c + 1] - offsets[c];
-      const int faceId = intFaceIds ? intFaceIds->GetValue(c) : faceIds ? static_cast<int>(faceIds->GetComponent(c, 0)) : 0;
-      for (vtkIdType k = 1; k + 1 < size; ++k)
+      if (offsets[c + 1] - offsets[c] != 3)
       {
-        mesh.triangles.push_back({ ids[0], ids[k], ids[k + 1] });
-        if (faceIds)
+        return false;
+      }
+    }
+    return true;
+  };
+  const bool onlyTriangles = polys->IsStorage64Bit() ? allTriangles(polys->GetOffsetsArray64()->GetPointer(0))
+                                                     : allTriangles(polys->GetOffsetsArray32()->GetPointer(0));
+  if (onlyTriangles && polys->IsStorage64Bit())
+  {
+    vtkTypeInt64Array* connectivity = polys->GetConnectivityArray64();
+    mesh.triangles = SharedArray<std::array<std::int64_t, 3>>::borrow(
+      reinterpret_cast<const std::array<std::int64_t, 3>*>(connectivity->GetPointer(0)), static_cast<size_t>(cells),
+      keepAlive(connectivity));
+  }
+  else
+  {
+    std::vector<std::array<std::int64_t, 3>> fan;
+    fan.reserve(triangles);
+    auto fanTriangulate = [&](const auto* offsets, const auto* connectivity) {
+      for (vtkIdType c = 0; c < cells; ++c)
+      {
+        const auto* ids = connectivity + offsets[c];
+        for (vtkIdType k = 1; k + 1 < offsets[c + 1] - offsets[c]; ++k)
         {
-          mesh.faceIds.push_back(faceId);
+          fan.push_back({ ids[0], ids[k], ids[k + 1] });
         }
       }
+    };
+    if (polys->IsStorage64Bit())
+    {
+      fanTriangulate(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
+    }
+    else
+    {
+      fanTriangulate(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
+    }
+    mesh.triangles = std::move(fan);
+  }
+  if (!faceIds)
+  {
+    return mesh;
+  }
+  if (faceIds->GetNumberOfTuples() != cells)
+  {
+    throw InputError(std::string("the face id array '") + (faceIds->GetName() ? faceIds->GetName() : "") + "' has " +
+      std::to_string(faceIds->GetNumberOfTuples()) + " values for " + std::to_string(cells) + " polygons");
+  }
+  if (onlyTriangles && intFaceIds && intFaceIds->GetNumberOfComponents() == 1 && intFaceIds->GetNumberOfTuples() == cells)
+  {
+    mesh.faceIds = SharedArray<int>::borrow(intFaceIds->GetPointer(0), static_cast<size_t>(cells), keepAlive(intFaceIds));
+    return mesh;
+  }
+  // One face id per triangle of the fans.
+  std::vector<int> ids;
+  ids.reserve(triangles);
+  auto appendFaceIds = [&](const auto* offsets) {
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      const int faceId = static_cast<int>(faceIds->GetComponent(c, 0));
+      ids.insert(ids.end(), std::max<vtkIdType>(0, offsets[c + 1] - offsets[c] - 2), faceId);
     }
   };
   if (polys->IsStorage64Bit())
   {
-    fanTriangulate(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
+    appendFaceIds(polys->GetOffsetsArray64()->GetPointer(0));
   }
   else
   {
-    fanTriangulate(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
+    appendFaceIds(polys->GetOffsetsArray32()->GetPointer(0));
   }
+  mesh.faceIds = std::move(ids);
   return mesh;
 }
 

@@ -180,7 +180,7 @@ void rotateDirectionArrays(vtkPointData* pd, const std::vector<Eigen::Matrix3d>&
   }
 }
 
-std::vector<vesselmorph::meshing::Point> plainPoints(const std::vector<Eigen::Vector3d>& points)
+std::vector<vesselmorph::meshing::Point> plainPoints(vesselmorph::ArrayView<Eigen::Vector3d> points)
 {
   std::vector<vesselmorph::meshing::Point> plain(points.size());
   for (size_t i = 0; i < points.size(); ++i)
@@ -192,7 +192,7 @@ std::vector<vesselmorph::meshing::Point> plainPoints(const std::vector<Eigen::Ve
 
 /** The smallest angle (degrees) of the triangles with a vertex that moved, before and after. */
 std::pair<double, double> movedTrianglesAngle(
-  const vesselmorph::SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& after)
+  const vesselmorph::SurfaceMesh& mesh, vesselmorph::ArrayView<Eigen::Vector3d> after)
 {
   double before = 180.0, now = 180.0;
   for (const auto& tri : mesh.triangles)
@@ -201,7 +201,7 @@ std::pair<double, double> movedTrianglesAngle(
     {
       continue;
     }
-    auto smallest = [&](const std::vector<Eigen::Vector3d>& p) {
+    auto smallest = [&](vesselmorph::ArrayView<Eigen::Vector3d> p) {
       const auto& a = p[tri[0]];
       const auto& b = p[tri[1]];
       const auto& c = p[tri[2]];
@@ -439,13 +439,14 @@ int vtkVesselMorphFilter::RequestData(
     }
     if (this->CheckQuality)
     {
+      const std::vector<vesselmorph::meshing::Triangle> triangles(model.Mesh.triangles.begin(), model.Mesh.triangles.end());
       if (!this->Model->InputQuality)
       {
-        this->Model->InputQuality = vesselmorph::meshing::measureSurface(plainPoints(model.Mesh.points), model.Mesh.triangles);
+        this->Model->InputQuality = vesselmorph::meshing::measureSurface(plainPoints(model.Mesh.points), triangles);
       }
       const auto [angleBefore, angleAfter] = movedTrianglesAngle(model.Mesh, points);
       const std::string worse = vesselmorph::meshing::describeDegradation(*this->Model->InputQuality,
-        vesselmorph::meshing::measureSurface(plainPoints(points), model.Mesh.triangles), angleBefore, angleAfter);
+        vesselmorph::meshing::measureSurface(plainPoints(points), triangles), angleBefore, angleAfter);
       if (!worse.empty())
       {
         vtkWarningMacro(<< "Quality check: " << worse << ": " << this->FoldingAdvice() << ".");

@@ -162,7 +162,7 @@ void validate(const AneurysmParameters& p)
 }
 
 std::vector<Vec3> vertexNormals(
-  const std::vector<Vec3>& points, const std::vector<Triangle>& triangles, int smoothing, const Pieces& pieces)
+  ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
 {
   std::vector<Vec3> normals(points.size(), Vec3::Zero());
   for (const auto& tri : triangles)
@@ -266,7 +266,7 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   return points;
 }
 
-int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after)
+int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 {
   std::atomic<int> count{ 0 };
   parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
@@ -296,7 +296,7 @@ constexpr double NarrowSectionMargin = 0.05;
 constexpr double WideSectionMargin = 0.5;
 
 /** Area and nearest wall distance of a plane section through c (normal n) of some triangles. */
-PlaneSection planeSection(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   const std::vector<int>& selected, const Vec3& c, const Vec3& n)
 {
   PlaneSection section;
@@ -342,8 +342,8 @@ PlaneSection planeSection(const std::vector<Vec3>& points, const std::vector<Tri
 
 /** The section at a tree place: from the narrow span when `narrowFirst` and it closes up (then
  * `wide` is false), else from the wide one. `selected` is scratch space. */
-PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, const std::vector<Vec3>& points,
-  const std::vector<Triangle>& triangles, int branch, double s, bool narrowFirst, std::vector<int>& selected,
+PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayView<Vec3> points,
+  ArrayView<Triangle> triangles, int branch, double s, bool narrowFirst, std::vector<int>& selected,
   bool& wide)
 {
   const double r = tree.radius(branch, s);
@@ -472,7 +472,7 @@ SectionMonitor::SectionMonitor(
 {
 }
 
-std::vector<SectionChange> SectionMonitor::changes(const std::vector<Vec3>& after, const Pieces& pieces)
+std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const Pieces& pieces)
 {
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
   const auto& vertices = Binding.vertices();

@@ -91,11 +91,11 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces());
 
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
-std::vector<Vec3> vertexNormals(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
 
 /** Triangles whose normal turns by more than 90 degrees from `before` to `after`. */
-int invertedTriangles(const SurfaceMesh& mesh, const std::vector<Vec3>& after);
+int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins:
@@ -168,7 +168,7 @@ public:
     std::vector<TreeLocation> where);
 
   /** One change per place; places away from every moved vertex keep 1. Not thread-safe. */
-  std::vector<SectionChange> changes(const std::vector<Vec3>& after, const Pieces& pieces = Pieces());
+  std::vector<SectionChange> changes(ArrayView<Vec3> after, const Pieces& pieces = Pieces());
 
 private:
   const VesselTree& Tree;

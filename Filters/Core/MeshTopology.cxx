@@ -15,7 +15,7 @@ struct EdgeUse
   int backward = 0;
 };
 
-std::map<std::pair<std::int64_t, std::int64_t>, EdgeUse> edgeUses(const std::vector<Triangle>& triangles)
+std::map<std::pair<std::int64_t, std::int64_t>, EdgeUse> edgeUses(ArrayView<Triangle> triangles)
 {
   std::map<std::pair<std::int64_t, std::int64_t>, EdgeUse> uses;
   for (const auto& tri : triangles)
@@ -31,7 +31,7 @@ std::map<std::pair<std::int64_t, std::int64_t>, EdgeUse> edgeUses(const std::vec
 }
 }
 
-EdgeReport edgeReport(const std::vector<Triangle>& triangles)
+EdgeReport edgeReport(ArrayView<Triangle> triangles)
 {
   EdgeReport report;
   for (const auto& [edge, use] : edgeUses(triangles))
@@ -44,7 +44,7 @@ EdgeReport edgeReport(const std::vector<Triangle>& triangles)
   return report;
 }
 
-double signedVolume(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& triangles)
+double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles)
 {
   double volume = 0.0;
   for (const auto& tri : triangles)

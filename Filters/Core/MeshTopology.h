@@ -1,6 +1,8 @@
 #ifndef vesselmorph_MeshTopology_h
 #define vesselmorph_MeshTopology_h
 
+#include "SharedArray.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -19,10 +21,10 @@ struct EdgeReport
   std::int64_t inconsistentEdges = 0; // shared by two triangles that traverse it the same way
 };
 
-EdgeReport edgeReport(const std::vector<Triangle>& triangles);
+EdgeReport edgeReport(ArrayView<Triangle> triangles);
 
 /** Signed volume enclosed by a closed triangle mesh (positive for outward orientation). */
-double signedVolume(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& triangles);
+double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles);
 }
 
 #endif

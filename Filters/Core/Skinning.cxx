@@ -10,7 +10,7 @@ namespace vesselmorph
 {
 VertexWeights skinningWeights(const VesselTree& tree,
   const SurfaceBinding& binding,
-  const std::vector<Eigen::Vector3d>& points,
+  ArrayView<Eigen::Vector3d> points,
   int bonesPerVertex,
   double exponent)
 {
@@ -100,7 +100,7 @@ DualQuaternion toDualQuaternion(const BoneTransform& bone)
 }
 }
 
-std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
+std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points,
   const VertexWeights& weights,
   const std::vector<BoneTransform>& bones,
   SkinningMethod method)

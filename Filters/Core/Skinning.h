@@ -51,10 +51,10 @@ enum class SkinningMethod
  * end its cap closes, so the cap moves rigidly.
  */
 VertexWeights skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
-  const std::vector<Eigen::Vector3d>& points, int bonesPerVertex, double exponent);
+  ArrayView<Eigen::Vector3d> points, int bonesPerVertex, double exponent);
 
 /** New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008). */
-std::vector<Eigen::Vector3d> skin(const std::vector<Eigen::Vector3d>& points,
+std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points,
   const VertexWeights& weights, const std::vector<BoneTransform>& bones, SkinningMethod method);
 }
 

@@ -1,6 +1,7 @@
 #ifndef vesselmorph_SurfaceBinding_h
 #define vesselmorph_SurfaceBinding_h
 
+#include "SharedArray.h"
 #include "VesselTree.h"
 
 #include <array>
@@ -9,12 +10,15 @@
 
 namespace vesselmorph
 {
-/** @brief A triangulated surface as plain arrays; face ids per triangle are optional. */
+/**
+ * @brief A triangulated surface as plain arrays (owned, or borrowed from the VTK data it was
+ * read from); face ids per triangle are optional.
+ */
 struct SurfaceMesh
 {
-  std::vector<Vec3> points;
-  std::vector<std::array<std::int64_t, 3>> triangles;
-  std::vector<int> faceIds; // ModelFaceID / CellEntityIds per triangle, or empty
+  SharedArray<Vec3> points;
+  SharedArray<std::array<std::int64_t, 3>> triangles;
+  SharedArray<int> faceIds; // ModelFaceID / CellEntityIds per triangle, or empty
 };
 
 /** @brief A planar cap closing the vessel at one end of the tree. */

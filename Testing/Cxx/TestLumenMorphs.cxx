@@ -159,7 +159,7 @@ TEST(Aneurysm, RejectsASphereThatMissesTheWall)
 TEST(Sections, AreaOfATubeSection)
 {
   auto t = tube();
-  std::vector<Vec3> scaled = t.mesh.points;
+  std::vector<Vec3> scaled(t.mesh.points.begin(), t.mesh.points.end());
   for (auto& x : scaled)
   {
     x = Vec3(2.0 * x.x(), 2.0 * x.y(), x.z());

@@ -1,0 +1,170 @@
+#ifndef vesselmorph_SharedArray_h
+#define vesselmorph_SharedArray_h
+
+#include <cstddef>
+#include <initializer_list>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace vesselmorph
+{
+template <class T>
+class SharedArray;
+
+/** @brief A read-only view of contiguous elements: of a std::vector, a SharedArray or raw memory. */
+template <class T>
+class ArrayView
+{
+public:
+  ArrayView() = default;
+  ArrayView(const T* data, std::size_t size)
+    : Data(data)
+    , Size(size)
+  {
+  }
+  ArrayView(const std::vector<T>& values)
+    : Data(values.data())
+    , Size(values.size())
+  {
+  }
+  ArrayView(const SharedArray<T>& values)
+    : Data(values.data())
+    , Size(values.size())
+  {
+  }
+
+  const T* data() const { return Data; }
+  std::size_t size() const { return Size; }
+  bool empty() const { return Size == 0; }
+  const T& operator[](std::size_t i) const { return Data[i]; }
+  const T* begin() const { return Data; }
+  const T* end() const { return Data + Size; }
+
+private:
+  const T* Data = nullptr;
+  std::size_t Size = 0;
+};
+
+/**
+ * @brief An array that owns its elements, or borrows memory kept alive by a keeper (a VTK array
+ * read without copying it). Copies of a borrowed array borrow too; writing to one copies the
+ * elements into its own storage first, so borrowed memory is never written.
+ */
+template <class T>
+class SharedArray
+{
+public:
+  SharedArray() = default;
+  SharedArray(std::vector<T> values)
+    : Owned(std::move(values))
+  {
+    point();
+  }
+  SharedArray(std::initializer_list<T> values)
+    : Owned(values)
+  {
+    point();
+  }
+  /** Borrows `size` elements at `data`, valid while `keeper` lives. */
+  static SharedArray borrow(const T* data, std::size_t size, std::shared_ptr<const void> keeper)
+  {
+    SharedArray array;
+    array.Keeper = std::move(keeper);
+    array.Data = data;
+    array.Size = size;
+    return array;
+  }
+
+  SharedArray(const SharedArray& other)
+    : Owned(other.Owned)
+    , Keeper(other.Keeper)
+  {
+    other.Keeper ? (void)(Data = other.Data, Size = other.Size) : point();
+  }
+  SharedArray(SharedArray&& other) noexcept
+    : Owned(std::move(other.Owned))
+    , Keeper(std::move(other.Keeper))
+  {
+    Keeper ? (void)(Data = other.Data, Size = other.Size) : point();
+    other.Owned.clear();
+    other.Keeper.reset();
+    other.point();
+  }
+  SharedArray& operator=(SharedArray other) noexcept
+  {
+    swap(other);
+    return *this;
+  }
+  void swap(SharedArray& other) noexcept
+  {
+    Owned.swap(other.Owned);
+    Keeper.swap(other.Keeper);
+    std::swap(Data, other.Data);
+    std::swap(Size, other.Size);
+    if (!Keeper)
+    {
+      point();
+    }
+    if (!other.Keeper)
+    {
+      other.point();
+    }
+  }
+
+  bool borrowed() const { return static_cast<bool>(Keeper); }
+  const T* data() const { return Data; }
+  std::size_t size() const { return Size; }
+  bool empty() const { return Size == 0; }
+  const T& operator[](std::size_t i) const { return Data[i]; }
+  const T* begin() const { return Data; }
+  const T* end() const { return Data + Size; }
+  const T& front() const { return Data[0]; }
+  const T& back() const { return Data[Size - 1]; }
+
+  // Writing (to the array's own storage).
+  T* data() { return own().data(); }
+  T& operator[](std::size_t i) { return own()[i]; }
+  T* begin() { return own().data(); }
+  T* end() { return own().data() + Size; }
+  void push_back(const T& value) { own().push_back(value), point(); }
+  template <class... Args>
+  void emplace_back(Args&&... args)
+  {
+    own().emplace_back(std::forward<Args>(args)...), point();
+  }
+  void resize(std::size_t size) { own().resize(size), point(); }
+  void reserve(std::size_t size) { own().reserve(size), point(); }
+  void assign(std::size_t size, const T& value) { own().assign(size, value), point(); }
+  void insert(const T* position, std::size_t count, const T& value)
+  {
+    const std::size_t at = position - Data;
+    own().insert(Owned.begin() + at, count, value), point();
+  }
+  void clear() { own().clear(), point(); }
+
+private:
+  std::vector<T>& own()
+  {
+    if (Keeper)
+    {
+      Owned.assign(Data, Data + Size);
+      Keeper.reset();
+      point();
+    }
+    return Owned;
+  }
+  void point()
+  {
+    Data = Owned.data();
+    Size = Owned.size();
+  }
+
+  std::vector<T> Owned;
+  std::shared_ptr<const void> Keeper; // set while borrowing
+  const T* Data = nullptr;
+  std::size_t Size = 0;
+};
+}
+
+#endif
