@@ -86,42 +86,42 @@ SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
   contour->Update();
   vtkPolyData* surface = contour->GetOutput();
 
-  SurfaceMesh mesh;
-  mesh.points.resize(surface->GetNumberOfPoints());
+  std::vector<Vec3> points(surface->GetNumberOfPoints());
   for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
   {
-    surface->GetPoint(i, mesh.points[i].data());
+    surface->GetPoint(i, points[i].data());
   }
+  std::vector<std::array<std::int64_t, 3>> triangles;
   vtkNew<vtkIdList> ids;
   surface->GetPolys()->InitTraversal();
   while (surface->GetPolys()->GetNextCell(ids))
   {
-    mesh.triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+    triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
   }
-  if (vesselmorph::signedVolume(mesh.points, mesh.triangles) < 0)
+  if (vesselmorph::signedVolume(points, triangles) < 0)
   {
-    for (auto& tri : mesh.triangles)
+    for (auto& tri : triangles)
     {
       std::swap(tri[1], tri[2]);
     }
   }
   // Caps: triangles on an end plane, facing out of it. Their points then go onto the plane.
-  mesh.faceIds.assign(mesh.triangles.size(), 1);
-  std::vector<int> capOf(mesh.points.size(), -1);
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  std::vector<int> faceIds(triangles.size(), 1);
+  std::vector<int> capOf(points.size(), -1);
+  for (size_t t = 0; t < triangles.size(); ++t)
   {
-    const auto& tri = mesh.triangles[t];
-    const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+    const auto& tri = triangles[t];
+    const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
     for (size_t e = 0; e < ends.size(); ++e)
     {
       bool onPlane = n.normalized().dot(ends[e].normal) > 0.9;
       for (auto id : tri)
       {
-        onPlane = onPlane && std::abs((mesh.points[id] - ends[e].point).dot(ends[e].normal)) < 0.3 * h;
+        onPlane = onPlane && std::abs((points[id] - ends[e].point).dot(ends[e].normal)) < 0.3 * h;
       }
       if (onPlane)
       {
-        mesh.faceIds[t] = 2 + static_cast<int>(e);
+        faceIds[t] = 2 + static_cast<int>(e);
         for (auto id : tri)
         {
           capOf[id] = static_cast<int>(e);
@@ -129,14 +129,18 @@ SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
       }
     }
   }
-  for (size_t i = 0; i < mesh.points.size(); ++i)
+  for (size_t i = 0; i < points.size(); ++i)
   {
     if (capOf[i] >= 0)
     {
       const auto& plane = ends[capOf[i]];
-      mesh.points[i] -= (mesh.points[i] - plane.point).dot(plane.normal) * plane.normal;
+      points[i] -= (points[i] - plane.point).dot(plane.normal) * plane.normal;
     }
   }
+  SurfaceMesh mesh;
+  mesh.points = std::move(points);
+  mesh.triangles = std::move(triangles);
+  mesh.faceIds = std::move(faceIds);
   return mesh;
 }
 

@@ -222,7 +222,7 @@ SurfaceMesh sweptTube(const IdealizedCenterline& c, int resolution)
     {
       mesh.triangles.push_back({ ring(i, j), ring(i, j + 1), ring(i + 1, j) });
       mesh.triangles.push_back({ ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j) });
-      mesh.faceIds.insert(mesh.faceIds.end(), 2, 1);
+      mesh.faceIds.append(2, 1);
     }
   }
   // Caps: concentric rings down to a centre point, so cap triangles stay well shaped.

@@ -122,11 +122,8 @@ public:
   const T& front() const { return Data[0]; }
   const T& back() const { return Data[Size - 1]; }
 
-  // Writing (to the array's own storage).
-  T* data() { return own().data(); }
-  T& operator[](std::size_t i) { return own()[i]; }
-  T* begin() { return own().data(); }
-  T* end() { return own().data() + Size; }
+  // Writing (to the array's own storage; reading never copies).
+  T* mutableData() { return own().data(); }
   void push_back(const T& value) { own().push_back(value), point(); }
   template <class... Args>
   void emplace_back(Args&&... args)
@@ -136,11 +133,7 @@ public:
   void resize(std::size_t size) { own().resize(size), point(); }
   void reserve(std::size_t size) { own().reserve(size), point(); }
   void assign(std::size_t size, const T& value) { own().assign(size, value), point(); }
-  void insert(const T* position, std::size_t count, const T& value)
-  {
-    const std::size_t at = position - Data;
-    own().insert(Owned.begin() + at, count, value), point();
-  }
+  void append(std::size_t count, const T& value) { own().insert(Owned.end(), count, value), point(); }
   void clear() { own().clear(), point(); }
 
 private:

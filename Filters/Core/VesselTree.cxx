@@ -821,8 +821,22 @@ int VesselTree::segmentAt(int b, double s, double& t) const
     return 0;
   }
   s = std::clamp(s, 0.0, arc.back());
-  auto it = std::upper_bound(arc.begin(), arc.end(), s);
-  int i = std::clamp(static_cast<int>(it - arc.begin()) - 1, 0, static_cast<int>(arc.size()) - 2);
+  // The last point at or before s: guessed from the mean spacing (centerlines are resampled
+  // about evenly), then walked a few points, else found by bisection.
+  const int last = static_cast<int>(arc.size()) - 2;
+  int i = arc.back() > 0.0 ? std::clamp(static_cast<int>(s / arc.back() * (last + 1)), 0, last) : 0;
+  for (int steps = 0; steps < 4 && i > 0 && arc[i] > s; ++steps)
+  {
+    --i;
+  }
+  for (int steps = 0; steps < 4 && i < last && arc[i + 1] <= s; ++steps)
+  {
+    ++i;
+  }
+  if ((i > 0 && arc[i] > s) || (i < last && arc[i + 1] <= s))
+  {
+    i = std::clamp(static_cast<int>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin()) - 1, 0, last);
+  }
   const double len = arc[i + 1] - arc[i];
   t = len > 0.0 ? (s - arc[i]) / len : 0.0;
   return i;
