@@ -38,7 +38,8 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
     this->Wall->Generation = model.Generation;
     this->Wall->OutwardNormals = vesselmorph::outwardWallNormals(model.Tree, model.Binding, model.Mesh, *model.Pieces);
   }
-  result.Points = vesselmorph::applyAneurysm(model.Binding, model.Mesh, this->Wall->OutwardNormals, p, *model.Pieces);
+  result.Points = vesselmorph::applyAneurysm(
+    model.Binding, model.Mesh, this->Wall->OutwardNormals, p, *model.Pieces, std::move(result.Points));
   for (const auto& control : model.Tree.controlPoints())
   {
     // The control point's cross-section reaches into the sphere of influence.

@@ -17,7 +17,7 @@ void vtkStenosisFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   p.areaReduction = this->AreaReduction;
   p.width = this->Width;
   p.profile = static_cast<vesselmorph::StenosisProfile>(this->Profile);
-  result.Points = vesselmorph::applyStenosis(model.Tree, model.Binding, model.Mesh, p);
+  result.Points = vesselmorph::applyStenosis(model.Tree, model.Binding, model.Mesh, p, std::move(result.Points));
   const vesselmorph::TreeDistance distance(model.Tree, p.center);
   for (const auto& control : model.Tree.controlPoints())
   {

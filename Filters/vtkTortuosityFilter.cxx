@@ -135,7 +135,7 @@ void vtkTortuosityFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVess
     this->Weights = std::move(weights);
   }
   result.Points = vesselmorph::skin(model.Mesh.points, this->Weights->Weights, bones,
-    static_cast<vesselmorph::SkinningMethod>(this->SkinningMethod));
+    static_cast<vesselmorph::SkinningMethod>(this->SkinningMethod), std::move(result.Points));
 
   std::vector<Eigen::Vector3d> centerline;
   for (const auto& loc : tree.inputLocations())

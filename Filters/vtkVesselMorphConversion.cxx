@@ -76,36 +76,9 @@ std::vector<Vec3> toVectors(vtkDataArray* array)
   return values;
 }
 
-void copyVectors(const std::vector<Vec3>& values, vtkDataArray* array)
+void copyVectors(ArrayView<Vec3> values, vtkDataArray* array)
 {
-  const vtkIdType n = static_cast<vtkIdType>(values.size());
-  if (n == 0)
-  {
-    return;
-  }
-  auto* doubles = vtkDoubleArray::SafeDownCast(array);
-  auto* floats = vtkFloatArray::SafeDownCast(array);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    if (doubles)
-    {
-      std::copy(values[begin].data(), values[begin].data() + 3 * (end - begin), doubles->GetPointer(3 * begin));
-      return;
-    }
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      if (floats)
-      {
-        float* tuple = floats->GetPointer(3 * i);
-        tuple[0] = static_cast<float>(values[i].x());
-        tuple[1] = static_cast<float>(values[i].y());
-        tuple[2] = static_cast<float>(values[i].z());
-      }
-      else
-      {
-        array->SetTuple(i, values[i].data());
-      }
-    }
-  });
+  fillVectors(array, [&](vtkIdType i) { return values[i]; });
 }
 
 void useVtkSMPTools()

@@ -10,11 +10,14 @@
 
 #include <string>
 
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkSMPTools.h"
 #include "vtkType.h"
 
+#include <algorithm>
 #include <memory>
 
-class vtkDataArray;
 class vtkDataSet;
 class vtkPointSet;
 class vtkPolyData;
@@ -28,8 +31,50 @@ void useVtkSMPTools();
 /** The tuples of a 3-component array as vectors (fast for double and float arrays). */
 std::vector<Vec3> toVectors(vtkDataArray* array);
 
-/** Writes the vectors into a 3-component array of as many tuples (fast for double and float arrays). */
-void copyVectors(const std::vector<Vec3>& values, vtkDataArray* array);
+/**
+ * Writes value(i) into tuple i of a 3-component array, for every tuple, in parallel (directly
+ * into double and float arrays).
+ */
+template <class Value>
+void fillVectors(vtkDataArray* array, Value&& value)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  if (n == 0)
+  {
+    return;
+  }
+  auto* doubles = vtkDoubleArray::SafeDownCast(array);
+  auto* floats = vtkFloatArray::SafeDownCast(array);
+  double* doubleTuples = doubles ? doubles->GetPointer(0) : nullptr;
+  float* floatTuples = floats ? floats->GetPointer(0) : nullptr;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    if (doubleTuples)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        Eigen::Map<Vec3>(doubleTuples + 3 * i) = value(i);
+      }
+    }
+    else if (floatTuples)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        Eigen::Map<Eigen::Vector3f>(floatTuples + 3 * i) = value(i).template cast<float>();
+      }
+    }
+    else
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const Vec3 v = value(i);
+        array->SetTuple(i, v.data());
+      }
+    }
+  });
+}
+
+/** Writes the vectors into a 3-component array of as many tuples. */
+void copyVectors(ArrayView<Vec3> values, vtkDataArray* array);
 
 /**
  * The radius array of a centerline: `preferred` when given and present, else the first of

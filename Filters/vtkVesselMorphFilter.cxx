@@ -36,20 +36,21 @@
 
 namespace
 {
-/** A fresh array like `like` (name, type, components) holding the given 3-vectors. */
-vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, const std::vector<Eigen::Vector3d>& values)
+/** A fresh array like `like` (name, type, components) of n 3-vectors, value(i) each. */
+template <class Value>
+vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, vtkIdType n, Value&& value)
 {
   vtkSmartPointer<vtkDataArray> array = vtkSmartPointer<vtkDataArray>::Take(like->NewInstance());
   array->SetName(like->GetName());
   array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  vesselmorph::copyVectors(values, array);
+  array->SetNumberOfTuples(n);
+  vesselmorph::fillVectors(array, std::forward<Value>(value));
   return array;
 }
 
 /** Replaces point and cell normal arrays, when the input has them, by ones of the new shape. */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  const std::vector<Eigen::Vector3d>& points, const vesselmorph::Pieces& pieces)
+  vesselmorph::ArrayView<Eigen::Vector3d> points, const vesselmorph::Pieces& pieces)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
   if (!pointNormals)
@@ -59,7 +60,9 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   if (pointNormals && pointNormals->GetNumberOfComponents() == 3)
   {
     const bool active = pointNormals == output->GetPointData()->GetNormals();
-    auto array = vectorArrayLike(pointNormals, vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces));
+    const auto normals = vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces);
+    auto array = vectorArrayLike(
+      pointNormals, static_cast<vtkIdType>(normals.size()), [&](vtkIdType i) { return normals[i]; });
     output->GetPointData()->AddArray(array); // same name: replaces the input's array
     if (active)
     {
@@ -73,22 +76,21 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   }
   if (cellNormals && cellNormals->GetNumberOfComponents() == 3)
   {
-    std::vector<Eigen::Vector3d> normals(output->GetNumberOfCells(), Eigen::Vector3d::Zero());
-    if (mesh.triangles.size() == normals.size())
+    const vtkIdType cells = output->GetNumberOfCells();
+    vtkSmartPointer<vtkDataArray> array;
+    if (static_cast<vtkIdType>(mesh.triangles.size()) == cells)
     {
       // Only triangles: cell c is triangle c.
-      vtkSMPTools::For(0, static_cast<vtkIdType>(normals.size()), [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType c = begin; c < end; ++c)
-        {
-          const auto& tri = mesh.triangles[c];
-          normals[c] = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]).normalized();
-        }
+      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) {
+        const auto& tri = mesh.triangles[c];
+        return Eigen::Vector3d((points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]).normalized());
       });
     }
     else
     {
+      std::vector<Eigen::Vector3d> normals(cells, Eigen::Vector3d::Zero());
       vtkNew<vtkIdList> ids;
-      for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+      for (vtkIdType c = 0; c < cells; ++c)
       {
         output->GetCellPoints(c, ids);
         // Newell's method: correct for any planar polygon.
@@ -100,9 +102,9 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
         }
         normals[c].normalize();
       }
+      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) { return normals[c]; });
     }
     const bool active = cellNormals == output->GetCellData()->GetNormals();
-    auto array = vectorArrayLike(cellNormals, normals);
     output->GetCellData()->AddArray(array);
     if (active)
     {
@@ -171,7 +173,7 @@ void rotateDirectionArrays(vtkPointData* pd, const std::vector<Eigen::Matrix3d>&
       turned[i] = rotations[i] * v;
     }
     const bool active = array == pd->GetNormals();
-    auto copy = vectorArrayLike(array, turned);
+    auto copy = vectorArrayLike(array, array->GetNumberOfTuples(), [&](vtkIdType i) { return turned[i]; });
     pd->AddArray(copy);
     if (active)
     {
@@ -425,6 +427,7 @@ int vtkVesselMorphFilter::RequestData(
     this->UpdateProgress(0.3);
     const vtkVesselMorphModel& model = *this->Model;
     vtkVesselMorphResult result;
+    result.Points = std::move(this->Model->PointStorage); // the last update's memory, already resident
     this->MorphSurface(model, result);
     const std::vector<Eigen::Vector3d>& points = result.Points;
     this->UpdateProgress(0.7);
@@ -510,6 +513,7 @@ int vtkVesselMorphFilter::RequestData(
       centerlinesOutput->Initialize();
       controlPointsOutput->Initialize();
     }
+    this->Model->PointStorage = std::move(result.Points);
   }
   catch (const vesselmorph::InputError& e)
   {

@@ -34,6 +34,8 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
+  /** The last update's morphed points, whose memory (already resident) the next one reuses. */
+  std::vector<vesselmorph::Vec3> PointStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */
   unsigned long Generation = 0;
 };

@@ -113,11 +113,12 @@ double stenosisScale(double u, const StenosisParameters& p)
 }
 
 std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
-  const SurfaceMesh& mesh, const StenosisParameters& p)
+  const SurfaceMesh& mesh, const StenosisParameters& p, std::vector<Vec3> storage)
 {
   validate(p);
   const TreeDistance along(tree, p.center);
-  std::vector<Vec3> points(mesh.points.size()); // written in the parallel loop: its pages too
+  std::vector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size()); // every point is written in the parallel loop
   const auto& vertices = binding.vertices();
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -226,7 +227,8 @@ std::vector<Vec3> outwardWallNormals(
 }
 
 std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces)
+  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces,
+  std::vector<Vec3> storage)
 {
   validate(p);
   const auto& vertices = binding.vertices();
@@ -248,7 +250,8 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
     throw InputError(msg.str());
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
-  std::vector<Vec3> points(mesh.points.size()); // written in the parallel loop: its pages too
+  std::vector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size()); // every point is written in the parallel loop
   const double radius2 = p.radius * p.radius;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -274,6 +277,11 @@ int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
     for (size_t t = begin; t < end; ++t)
     {
       const auto& tri = mesh.triangles[t];
+      if (after[tri[0]] == mesh.points[tri[0]] && after[tri[1]] == mesh.points[tri[1]] &&
+        after[tri[2]] == mesh.points[tri[2]])
+      {
+        continue; // (a degenerate triangle that stays is not one that turned)
+      }
       const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
       const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
       inverted += n0.dot(n1) <= 0.0;
@@ -340,28 +348,25 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   return section;
 }
 
-/** The section at a tree place: from the narrow span when `narrowFirst` and it closes up (then
- * `wide` is false), else from the wide one. `selected` is scratch space. */
+/** The section at a tree place: from the narrow span when `narrowFirst` and it closes up, else
+ * from the wide one. `place` receives the plane and the triangles cut. */
 PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayView<Vec3> points,
-  ArrayView<Triangle> triangles, int branch, double s, bool narrowFirst, std::vector<int>& selected,
-  bool& wide)
+  ArrayView<Triangle> triangles, int branch, double s, bool narrowFirst, SectionPlace& place)
 {
   const double r = tree.radius(branch, s);
-  const Vec3 c = tree.position(branch, s);
-  const Vec3 n = tree.tangent(branch, s);
+  place.center = tree.position(branch, s);
+  place.normal = tree.tangent(branch, s);
   if (narrowFirst)
   {
-    index.triangles(branch, s, NarrowSectionMargin * r, selected);
-    const PlaneSection narrow = planeSection(points, triangles, selected, c, n);
+    index.triangles(branch, s, NarrowSectionMargin * r, place.triangles);
+    const PlaneSection narrow = planeSection(points, triangles, place.triangles, place.center, place.normal);
     if (narrow.closed())
     {
-      wide = false;
       return narrow;
     }
   }
-  wide = true;
-  index.triangles(branch, s, WideSectionMargin * r, selected);
-  return planeSection(points, triangles, selected, c, n);
+  index.triangles(branch, s, WideSectionMargin * r, place.triangles);
+  return planeSection(points, triangles, place.triangles, place.center, place.normal);
 }
 }
 
@@ -468,7 +473,8 @@ SectionMonitor::SectionMonitor(
   , Index(tree, binding, mesh)
   , Where(std::move(where))
   , Rest(Where.size())
-  , RestState(Where.size(), 0)
+  , Places(Where.size())
+  , Measured(Where.size(), 0)
 {
 }
 
@@ -505,7 +511,6 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   parallelFor(Where.size(), [&](size_t first, size_t last) {
-    std::vector<int> selected;
     for (size_t k = first; k < last; ++k)
     {
       const auto& loc = Where[k];
@@ -518,15 +523,15 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       {
         continue;
       }
-      bool wide = false;
-      if (!RestState[k])
+      SectionPlace& place = Places[k];
+      if (!Measured[k])
       {
-        Rest[k] = sectionAt(Tree, Index, Mesh.points, Mesh.triangles, loc.branch, loc.s, narrowFirst, selected, wide);
-        RestState[k] = wide ? 2 : 1;
+        Rest[k] = sectionAt(Tree, Index, Mesh.points, Mesh.triangles, loc.branch, loc.s, narrowFirst, place);
+        place.triangles.shrink_to_fit();
+        Measured[k] = 1;
       }
-      // Where the rest section needed the wide span, so does the moved one.
-      const PlaneSection now = sectionAt(
-        Tree, Index, after, Mesh.triangles, loc.branch, loc.s, RestState[k] == 1, selected, wide);
+      // The moved section is cut from the triangles that made the rest one.
+      const PlaneSection now = planeSection(after, Mesh.triangles, place.triangles, place.center, place.normal);
       oldArea[k] = Rest[k].area, newArea[k] = now.area;
       oldNearest[k] = Rest[k].nearest, newNearest[k] = now.nearest;
     }
@@ -551,12 +556,11 @@ std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& ind
 {
   std::vector<double> areas(where.size(), std::numeric_limits<double>::quiet_NaN());
   parallelFor(where.size(), [&](size_t first, size_t last) {
-    std::vector<int> selected;
+    SectionPlace place;
     for (size_t k = first; k < last; ++k)
     {
-      bool wide = false;
       const PlaneSection section =
-        sectionAt(tree, index, mesh.points, mesh.triangles, where[k].branch, where[k].s, true, selected, wide);
+        sectionAt(tree, index, mesh.points, mesh.triangles, where[k].branch, where[k].s, true, place);
       if (section.closed() && section.area != 0.0)
       {
         areas[k] = std::abs(section.area); // negative on inward-facing surfaces

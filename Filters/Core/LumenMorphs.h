@@ -59,9 +59,12 @@ double stenosisScale(double u, const StenosisParameters& p);
 /** Throws InputError for parameters out of range. */
 void validate(const StenosisParameters& p);
 
-/** New wall positions: each wall vertex moves toward its centerline projection. Caps stay. */
+/**
+ * New wall positions: each wall vertex moves toward its centerline projection. Caps stay.
+ * `storage`: a vector whose memory the result reuses (an earlier result), or none.
+ */
 std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
-  const SurfaceMesh& mesh, const StenosisParameters& p);
+  const SurfaceMesh& mesh, const StenosisParameters& p, std::vector<Vec3> storage = {});
 
 /** @brief An aneurysm: sphere of influence (centre, radius R), falloff exponent, height. */
 struct AneurysmParameters
@@ -85,10 +88,11 @@ std::vector<Vec3> outwardWallNormals(const VesselTree& tree, const SurfaceBindin
 /**
  * New wall positions: vertices within R of the centre move along their outward wall normal
  * (from outwardWallNormals) by height * w / w_max with w = (1 - |x - c| / R)^lambda, w_max the
- * weight of the wall vertex nearest the centre. Caps stay.
+ * weight of the wall vertex nearest the centre. Caps stay. `storage` as for applyStenosis.
  */
 std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces());
+  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces(),
+  std::vector<Vec3> storage = {});
 
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
 std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
@@ -155,6 +159,14 @@ struct PlaneSection
   bool closed() const { return perimeter > 0.0 && gap.norm() <= 1e-6 * perimeter; }
 };
 
+/** @brief A section plane at a tree place and the wall triangles its sections are cut from. */
+struct SectionPlace
+{
+  Vec3 center = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  std::vector<int> triangles;
+};
+
 /**
  * @class SectionMonitor
  * @brief The lumen sections at fixed tree places (the input centerline's points), measured on
@@ -177,7 +189,8 @@ private:
   SectionIndex Index;
   std::vector<TreeLocation> Where;
   std::vector<PlaneSection> Rest;
-  std::vector<char> RestState; // 0 not measured yet, 1 closed from the narrow span, 2 needed the wide one
+  std::vector<SectionPlace> Places; // each place's plane and the triangles its sections are cut from
+  std::vector<char> Measured;
 };
 }
 

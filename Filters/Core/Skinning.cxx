@@ -100,12 +100,11 @@ DualQuaternion toDualQuaternion(const BoneTransform& bone)
 }
 }
 
-std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points,
-  const VertexWeights& weights,
-  const std::vector<BoneTransform>& bones,
-  SkinningMethod method)
+std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
+  const std::vector<BoneTransform>& bones, SkinningMethod method, std::vector<Eigen::Vector3d> storage)
 {
-  std::vector<Eigen::Vector3d> result(points.size());
+  std::vector<Eigen::Vector3d> result = std::move(storage);
+  result.resize(points.size()); // every point is written below
   if (method == SkinningMethod::LinearBlend)
   {
     parallelFor(points.size(),

@@ -53,9 +53,12 @@ enum class SkinningMethod
 VertexWeights skinningWeights(const VesselTree& tree, const SurfaceBinding& binding,
   ArrayView<Eigen::Vector3d> points, int bonesPerVertex, double exponent);
 
-/** New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008). */
-std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points,
-  const VertexWeights& weights, const std::vector<BoneTransform>& bones, SkinningMethod method);
+/**
+ * New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008).
+ * `storage`: a vector whose memory the result reuses (an earlier result), or none.
+ */
+std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
+  const std::vector<BoneTransform>& bones, SkinningMethod method, std::vector<Eigen::Vector3d> storage = {});
 }
 
 #endif
