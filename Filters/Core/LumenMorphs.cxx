@@ -392,17 +392,21 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
       }
     }
   };
-  // A counting sort into buckets of about four triangles each: count, bucket sizes, then place.
-  std::vector<size_t> counts(Branches.size(), 0);
-  forEachBranch([&](int, int b) { ++counts[b]; });
+  // A counting sort into buckets of about four triangles each (sized by the branches' share of
+  // the tree's length): bucket sizes, then place.
+  double treeLength = 0.0;
+  for (const auto& branch : tree.branches())
+  {
+    treeLength += branch.length();
+  }
   for (size_t b = 0; b < Branches.size(); ++b)
   {
     auto& branch = Branches[b];
-    const size_t buckets = std::max<size_t>(1, counts[b] / 4);
     const double length = tree.branches()[b].length();
-    branch.bucketWidth = length > 0.0 ? length / static_cast<double>(buckets) : 1.0;
+    const double share = treeLength > 0.0 ? length / treeLength : 1.0;
+    const size_t buckets = std::max<size_t>(1, static_cast<size_t>(share * static_cast<double>(mesh.triangles.size()) / 4.0));
+    branch.inverseBucketWidth = length > 0.0 ? static_cast<double>(buckets) / length : 1.0;
     branch.bucketStart.assign(buckets + 1, 0);
-    branch.triangles.resize(counts[b]);
   }
   forEachBranch([&](int t, int b) {
     double begin, end;
@@ -417,6 +421,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     auto& start = Branches[b].bucketStart;
     std::partial_sum(start.begin(), start.end(), start.begin());
     next[b].assign(start.begin(), start.end() - 1);
+    Branches[b].triangles.resize(start.back());
   }
   forEachBranch([&](int t, int b) {
     double begin, end;
@@ -442,7 +447,7 @@ void SectionIndex::span(int t, int b, double& begin, double& end) const
 size_t SectionIndex::bucket(int b, double s) const
 {
   const auto& branch = Branches[b];
-  const double k = std::floor(s / branch.bucketWidth);
+  const double k = std::floor(s * branch.inverseBucketWidth);
   const size_t last = branch.bucketStart.size() - 2;
   return k <= 0.0 ? 0 : std::min(last, static_cast<size_t>(k));
 }

@@ -124,7 +124,7 @@ private:
   {
     std::vector<int> triangles;      // by bucket of the span's begin, then by index
     std::vector<size_t> bucketStart; // triangles of bucket k: [bucketStart[k], bucketStart[k + 1])
-    double bucketWidth = 1.0;
+    double inverseBucketWidth = 1.0;
     double widest = 0.0; // the longest span
   };
   std::vector<BranchBuckets> Branches;

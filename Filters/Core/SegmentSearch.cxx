@@ -7,7 +7,7 @@ namespace vesselmorph
 {
 namespace
 {
-constexpr int LeafSize = 4;
+constexpr int LeafSize = 8;
 // Median splits keep the tree balanced: a search holds at most its depth plus one pending nodes.
 constexpr int MaxPending = 64;
 }
@@ -48,6 +48,7 @@ int SegmentSearch::build(std::vector<Stored>& segments, int begin, int end)
     centreLo = centreLo.cwiseMin(centre);
     centreHi = centreHi.cwiseMax(centre);
   }
+  node.inverseMaxRadius2 = 1.0 / node.maxRadius2; // infinite for zero radii: nothing there wins
   const int id = static_cast<int>(Nodes.size());
   Nodes.push_back(node);
   if (end - begin <= LeafSize)
@@ -83,7 +84,7 @@ SegmentSearch::Nearest SegmentSearch::nearest(const Vec3& q) const
   double bestScore2 = std::numeric_limits<double>::infinity();
   double bestDistance2 = bestScore2;
   auto bound2 = [&](const Node& node) {
-    return (node.lo - q).cwiseMax(q - node.hi).cwiseMax(0.0).squaredNorm() / node.maxRadius2;
+    return (node.lo - q).cwiseMax(q - node.hi).cwiseMax(0.0).squaredNorm() * node.inverseMaxRadius2;
   };
   struct Pending
   {

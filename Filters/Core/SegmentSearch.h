@@ -48,7 +48,8 @@ private:
   struct Node
   {
     Vec3 lo, hi;
-    double maxRadius2; // of the segments below
+    double maxRadius2;        // of the segments below
+    double inverseMaxRadius2; // its inverse, for the bound
     int left = -1, right = -1; // children of an inner node
     int first = 0, count = 0;  // a leaf's segments
   };

@@ -176,17 +176,9 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
     return caps;
   }
   // No face ids: grow the region of triangles facing along each end's tangent, near its axis.
-  std::vector<std::vector<int>> pointTriangles(mesh.points.size());
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
-  {
-    for (auto id : mesh.triangles[t])
-    {
-      pointTriangles[id].push_back(static_cast<int>(t));
-    }
-  }
   for (const auto& end : ends)
   {
-    std::vector<char> candidate(mesh.triangles.size(), 0);
+    std::vector<int> candidates;
     int seed = -1;
     double seedAxial = std::numeric_limits<double>::infinity();
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
@@ -196,10 +188,10 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
       const Vec3 d = c - end.position;
       const double axial = d.dot(end.outward);
       const double radial = (d - axial * end.outward).norm();
-      if (std::abs(triangleNormal(mesh, static_cast<int>(t)).dot(end.outward)) > 0.95 &&
-        radial < 1.5 * end.radius && std::abs(axial) < 2.0 * end.radius)
+      if (radial < 1.5 * end.radius && std::abs(axial) < 2.0 * end.radius &&
+        std::abs(triangleNormal(mesh, static_cast<int>(t)).dot(end.outward)) > 0.95)
       {
-        candidate[t] = 1;
+        candidates.push_back(static_cast<int>(t));
         if (radial < seedAxial)
         {
           seedAxial = radial;
@@ -211,19 +203,34 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
     {
       continue;
     }
+    // The cap: the candidates connected to the seed through shared points.
+    std::vector<std::pair<std::int64_t, int>> corners; // (point, candidate triangle), by point
+    for (int t : candidates)
+    {
+      for (auto id : mesh.triangles[t])
+      {
+        corners.push_back({ id, t });
+      }
+    }
+    std::sort(corners.begin(), corners.end());
+    // Candidates are in increasing order: a triangle's place among them flags it as reached.
+    auto place = [&](int t) { return std::lower_bound(candidates.begin(), candidates.end(), t) - candidates.begin(); };
+    std::vector<char> reached(candidates.size(), 0);
+    reached[place(seed)] = 1;
     std::vector<int> region{ seed }, stack{ seed };
-    candidate[seed] = 2;
     while (!stack.empty())
     {
       const int t = stack.back();
       stack.pop_back();
       for (auto id : mesh.triangles[t])
       {
-        for (int u : pointTriangles[id])
+        auto corner = std::lower_bound(corners.begin(), corners.end(), std::make_pair(id, -1));
+        for (; corner != corners.end() && corner->first == id; ++corner)
         {
-          if (candidate[u] == 1)
+          const int u = corner->second;
+          if (!reached[place(u)])
           {
-            candidate[u] = 2;
+            reached[place(u)] = 1;
             region.push_back(u);
             stack.push_back(u);
           }

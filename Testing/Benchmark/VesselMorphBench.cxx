@@ -1,10 +1,13 @@
 // vesselmorph-bench: times the shape tools against vtkWarpVector moving the same surface by a
 // precomputed displacement (one pass over the points), in one run, and prints Markdown tables of
-// medians and ratios: the tools per size, 2 threads against 1 (STDThread backend), and the peak
-// resident memory of a Tortuosity update, each measured in a fresh process.
+// medians and ratios: the tools per size on straight tubes and on the real models of the shared
+// data subdivided, 2 threads against 1 (STDThread backend), and the peak resident memory of a
+// Tortuosity update, measured in a fresh process.
 // Usage: vesselmorph-bench [repetitions] [largest size in vertices]
+#include "vtkAlgorithmOutput.h"
 #include "vtkAneurysmFilter.h"
 #include "vtkIdealizedVesselSource.h"
+#include "vtkReparseSafeXMLPolyDataReader.h"
 #include "vtkStenosisFilter.h"
 #include "vtkTortuosityFilter.h"
 
@@ -12,16 +15,23 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkLinearSubdivisionFilter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkWarpVector.h"
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +40,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -94,30 +105,39 @@ struct Vessel
   vtkNew<vtkIdealizedVesselSource> Centerline;
 };
 
+/** Where the tools act on a vessel, in its own units. */
+struct Placement
+{
+  std::array<double, 3> center{ 0, 0, 10 }; // of the stenosis and the aneurysm, on the centerline
+  double radius = 1.0;                       // the lumen radius there
+  std::array<double, 3> handle{ 0, 0, 10 }; // a control point the Tortuosity may drag
+  std::array<double, 3> side{ 1, 0, 0 };    // a unit direction across the vessel at the handle
+};
+
 /** The three tools on one vessel, run once (model built), and the warp baseline. */
 struct Tools
 {
-  explicit Tools(Vessel& vessel)
+  Tools(vtkAlgorithmOutput* surfacePort, vtkAlgorithmOutput* centerlinePort, const Placement& where)
+    : Where(where)
   {
     for (vtkVesselMorphFilter* tool : { static_cast<vtkVesselMorphFilter*>(Stenosis),
            static_cast<vtkVesselMorphFilter*>(Aneurysm), static_cast<vtkVesselMorphFilter*>(Tortuosity) })
     {
-      tool->SetInputConnection(0, vessel.surfacePort());
-      tool->SetInputConnection(1, vessel.centerlinePort());
+      tool->SetInputConnection(0, surfacePort);
+      tool->SetInputConnection(1, centerlinePort);
     }
-    Stenosis->SetCenter(0, 0, 10);
-    Stenosis->SetWidth(2.0);
+    Stenosis->SetCenter(where.center.data());
+    Stenosis->SetWidth(2.0 * where.radius);
     Stenosis->Update();
-    Aneurysm->SetCenter(0, 0, 10);
-    Aneurysm->SetRadius(3.0);
+    Aneurysm->SetCenter(where.center.data());
+    Aneurysm->SetRadius(3.0 * where.radius);
     Aneurysm->Update();
-    Tortuosity->SetHandlePosition(0, 0, 10);
+    Tortuosity->SetHandlePosition(where.handle.data());
     Tortuosity->SetNumberOfSteps(100);
-    Tortuosity->SetTargetPosition(3, 0, 10);
-    Tortuosity->Update();
+    tortuosity(0);
 
     // The baseline: the stenosis's displacement, precomputed, applied by vtkWarpVector.
-    vtkPolyData* surface = vessel.surface();
+    vtkPolyData* surface = vtkPolyData::SafeDownCast(surfacePort->GetProducer()->GetOutputDataObject(0));
     const vtkIdType n = surface->GetNumberOfPoints();
     vtkNew<vtkPolyData> displaced;
     displaced->ShallowCopy(surface);
@@ -140,21 +160,64 @@ struct Tools
   // Each changes one parameter (to a new value for each r >= 1) and updates.
   void warp(int r) { Warp->SetScaleFactor(1.0 + 1e-6 * r), Warp->Update(); }
   void stenosis(int r) { Stenosis->SetAreaReduction(40.0 + 0.1 * r), Stenosis->Update(); }
-  void aneurysm(int r) { Aneurysm->SetHeight(0.5 + 0.01 * r), Aneurysm->Update(); }
-  void tortuosity(int r) { Tortuosity->SetTargetPosition(3, 0.01 * r, 10), Tortuosity->Update(); }
+  void aneurysm(int r) { Aneurysm->SetHeight((0.5 + 0.01 * r) * Where.radius), Aneurysm->Update(); }
+  void tortuosity(int r)
+  {
+    // One and a half radii across the vessel, and a little along for each r.
+    const auto& h = Where.handle;
+    const auto& d = Where.side;
+    const double across = 1.5 * Where.radius, along = 0.01 * r * Where.radius;
+    Tortuosity->SetTargetPosition(h[0] + across * d[0], h[1] + across * d[1] + along, h[2] + across * d[2]);
+    Tortuosity->Update();
+  }
+  /** A new Stenosis filter's first update: tree, binding and morph. */
+  void firstRun()
+  {
+    Fresh = vtkSmartPointer<vtkStenosisFilter>::New();
+    Fresh->SetInputConnection(0, Stenosis->GetInputConnection(0, 0));
+    Fresh->SetInputConnection(1, Stenosis->GetInputConnection(1, 0));
+    Fresh->SetCenter(Where.center.data());
+    Fresh->SetWidth(2.0 * Where.radius);
+    Fresh->Update();
+  }
 
+  Placement Where;
   vtkNew<vtkStenosisFilter> Stenosis;
   vtkNew<vtkAneurysmFilter> Aneurysm;
   vtkNew<vtkTortuosityFilter> Tortuosity;
+  vtkSmartPointer<vtkStenosisFilter> Fresh; // the last first run's
   vtkNew<vtkWarpVector> Warp;
 };
+
+/** Medians of each update and their ratios to the warp's, as a Markdown table row after `label`. */
+double timeRow(const std::string& label, vtkIdType vertices, Tools& tools, int repetitions)
+{
+  std::vector<double> tWarp, tStenosis, tAneurysm, tTortuosity, tFirst;
+  for (int r = 1; r <= repetitions; ++r)
+  {
+    tWarp.push_back(seconds([&] { tools.warp(r); }));
+    tStenosis.push_back(seconds([&] { tools.stenosis(r); }));
+    tAneurysm.push_back(seconds([&] { tools.aneurysm(r); }));
+    tTortuosity.push_back(seconds([&] { tools.tortuosity(r); }));
+    tools.Fresh = nullptr; // (freeing the previous model is not part of a first run)
+    tFirst.push_back(seconds([&] { tools.firstRun(); }));
+  }
+  const double base = median(tWarp);
+  std::printf("| %s%lld | %.1f | %.1f ms (%.1fx) | %.1f ms (%.1fx) | %.1f ms (%.1fx) | %.1f ms (%.1fx) |\n",
+    label.c_str(), static_cast<long long>(vertices), 1e3 * base, 1e3 * median(tStenosis), median(tStenosis) / base,
+    1e3 * median(tAneurysm), median(tAneurysm) / base, 1e3 * median(tTortuosity), median(tTortuosity) / base,
+    1e3 * median(tFirst), median(tFirst) / base);
+  std::fflush(stdout);
+  return median(tStenosis);
+}
+
+const char* const ToolColumns = "warp baseline (ms) | stenosis | aneurysm | tortuosity (100 steps) | first run (binding) |";
 
 void toolsBySize(int repetitions, double largest)
 {
   std::printf("SMP backend %s, %d threads; median of %d runs\n\n", vtkSMPTools::GetBackend(),
     vtkSMPTools::GetEstimatedNumberOfThreads(), repetitions);
-  std::printf("| vertices | warp baseline (ms) | stenosis | aneurysm | tortuosity (100 steps) | first run (binding) |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| vertices | %s\n|---:|---:|---:|---:|---:|---:|\n", ToolColumns);
   std::vector<std::pair<double, double>> sizeTime;
   for (double target : { 1.0e5, 5.0e5, 1.0e6, 2.0e6 })
   {
@@ -164,35 +227,152 @@ void toolsBySize(int repetitions, double largest)
     }
     Vessel vessel(target);
     const vtkIdType n = vessel.surface()->GetNumberOfPoints();
-    Tools tools(vessel);
-    std::vector<double> tWarp, tStenosis, tAneurysm, tTortuosity, tFirst;
-    for (int r = 1; r <= repetitions; ++r)
-    {
-      tWarp.push_back(seconds([&] { tools.warp(r); }));
-      tStenosis.push_back(seconds([&] { tools.stenosis(r); }));
-      tAneurysm.push_back(seconds([&] { tools.aneurysm(r); }));
-      tTortuosity.push_back(seconds([&] { tools.tortuosity(r); }));
-      tFirst.push_back(seconds([&] {
-        vtkNew<vtkStenosisFilter> fresh;
-        fresh->SetInputConnection(0, vessel.surfacePort());
-        fresh->SetInputConnection(1, vessel.centerlinePort());
-        fresh->SetCenter(0, 0, 10);
-        fresh->Update();
-      }));
-    }
-    const double base = median(tWarp);
-    std::printf("| %lld | %.1f | %.1f ms (%.1fx) | %.1f ms (%.1fx) | %.1f ms (%.1fx) | %.1f ms (%.1fx) |\n",
-      static_cast<long long>(n), 1e3 * base, 1e3 * median(tStenosis), median(tStenosis) / base,
-      1e3 * median(tAneurysm), median(tAneurysm) / base, 1e3 * median(tTortuosity), median(tTortuosity) / base,
-      1e3 * median(tFirst), median(tFirst) / base);
-    std::fflush(stdout);
-    sizeTime.push_back({ static_cast<double>(n), median(tStenosis) });
+    Tools tools(vessel.surfacePort(), vessel.centerlinePort(), Placement());
+    sizeTime.push_back({ static_cast<double>(n), timeRow("", n, tools, repetitions) });
   }
   if (sizeTime.size() >= 2)
   {
     const double slope = std::log(sizeTime.back().second / sizeTime.front().second) /
       std::log(sizeTime.back().first / sizeTime.front().first);
     std::printf("\nstenosis update cost grows as vertices^%.2f (log-log slope)\n", slope);
+  }
+}
+
+/** A surface or centerline file of the shared data, by its extension. */
+vtkSmartPointer<vtkAlgorithm> reader(const std::filesystem::path& path)
+{
+  const std::string extension = path.extension().string();
+  if (extension == ".vtp")
+  {
+    auto xml = vtkSmartPointer<vtkReparseSafeXMLPolyDataReader>::New();
+    xml->SetFileName(path.c_str());
+    return xml;
+  }
+  if (extension == ".stl")
+  {
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(path.c_str());
+    return stl;
+  }
+  auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+  legacy->SetFileName(path.c_str());
+  return legacy;
+}
+
+/**
+ * Where the tools act on a real model: a third of the way through its centerline points, the
+ * radius the Stenosis reports there, and the free Tortuosity control point nearest to the first
+ * centerline point from a third to three quarters of the way that the Tortuosity accepts.
+ */
+bool place(vtkAlgorithmOutput* surfacePort, vtkAlgorithmOutput* centerlinePort, Placement& where)
+{
+  vtkPointSet* lines = vtkPointSet::SafeDownCast(centerlinePort->GetProducer()->GetOutputDataObject(0));
+  const vtkIdType n = lines->GetNumberOfPoints();
+  lines->GetPoint(n / 3, where.center.data());
+  vtkNew<vtkStenosisFilter> probe;
+  probe->SetInputConnection(0, surfacePort);
+  probe->SetInputConnection(1, centerlinePort);
+  probe->SetCenter(where.center.data());
+  probe->Update();
+  // (the output's radius array keeps the input's name: Radius for 3D Slicer's centerlines)
+  vtkPointData* values = probe->GetCenterlinesOutput() ? probe->GetCenterlinesOutput()->GetPointData() : nullptr;
+  vtkDataArray* radius = !values ? nullptr
+    : values->GetArray("MaximumInscribedSphereRadius") ? values->GetArray("MaximumInscribedSphereRadius")
+                                                       : values->GetArray("Radius");
+  if (!radius)
+  {
+    return false;
+  }
+  where.radius = radius->GetComponent(n / 3, 0);
+  vtkNew<vtkTortuosityFilter> tortuosity;
+  tortuosity->SetInputConnection(0, surfacePort);
+  tortuosity->SetInputConnection(1, centerlinePort);
+  vtkDoubleArray* info = tortuosity->GetControlPointInformation();
+  for (int k = 0; k < 15 && info->GetNumberOfTuples() == 0; ++k)
+  {
+    double handle[3];
+    lines->GetPoint(static_cast<vtkIdType>((1.0 / 3.0 + k * (0.75 - 1.0 / 3.0) / 14.0) * (n - 1)), handle);
+    tortuosity->SetHandlePosition(handle);
+    tortuosity->SetTargetPosition(handle);
+    tortuosity->Update(); // refused (silently here) while the handle is on a pinned point
+  }
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d handle(tortuosity->GetHandlePosition()), along = Eigen::Vector3d::UnitZ();
+  for (vtkIdType i = 0; i < info->GetNumberOfTuples(); ++i)
+  {
+    double tuple[8];
+    info->GetTuple(i, tuple);
+    const Eigen::Vector3d rest(tuple[0], tuple[1], tuple[2]);
+    if (tuple[6] != 1 /* pinned */ && tuple[7] >= 0 && (rest - handle).norm() < best)
+    {
+      best = (rest - handle).norm();
+      std::copy(tuple, tuple + 3, where.handle.begin());
+      double parent[8];
+      info->GetTuple(static_cast<vtkIdType>(tuple[7]), parent);
+      along = rest - Eigen::Vector3d(parent[0], parent[1], parent[2]);
+    }
+  }
+  const Eigen::Vector3d side =
+    along.cross(std::abs(along.normalized().z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).normalized();
+  std::copy(side.data(), side.data() + 3, where.side.begin());
+  return std::isfinite(best);
+}
+
+/**
+ * The real models of the shared data (VESSELMORPH_SHARED_DATA, else ../shared/data), each
+ * subdivided (vtkLinearSubdivisionFilter: the same shape, 4 triangles for 1 per level) to the
+ * levels between 50k and `largest` vertices.
+ */
+void realModels(int repetitions, double largest)
+{
+  const char* root = std::getenv("VESSELMORPH_SHARED_DATA");
+  const std::filesystem::path models = std::filesystem::path(root ? root : "../shared/data") / "models";
+  const std::vector<std::array<const char*, 3>> cases = {
+    { "SimVascular aorto-iliac demo", "sv_demo_aortoiliac/model_surface.vtp", "sv_demo_aortoiliac/centerlines.vtp" },
+    { "VMR 0003 aortic arch", "vmr0003_aortic_arch/svprojects_0003_H_AO_SVD_Models_0065_1001.vtp",
+      "vmr0003_aortic_arch/svprojects_0003_H_AO_SVD_Models_0065_1001_slicer.vtp" },
+    { "VMTK aorta", "vmtk_aorta/aorta-surface.vtp", "vmtk_aorta/aorta-centerline.vtp" },
+    { "coronary phantom", "coronary_phantom/coronary-phantom-surface.stl",
+      "coronary_phantom/coronary-phantom-centerlines.vtk" },
+  };
+  std::printf("\nReal models (%s), subdivided; same columns, median of %d runs\n\n", models.c_str(), repetitions);
+  std::printf("| model | vertices | %s\n|---|---:|---:|---:|---:|---:|---:|\n", ToolColumns);
+  for (const auto& [name, surfaceFile, centerlineFile] : cases)
+  {
+    if (!std::filesystem::exists(models / surfaceFile) || !std::filesystem::exists(models / centerlineFile))
+    {
+      std::printf("| %s | (not found) | | | | | |\n", name);
+      continue;
+    }
+    auto surface = reader(models / surfaceFile);
+    auto centerlines = reader(models / centerlineFile);
+    surface->Update();
+    centerlines->Update();
+    const vtkIdType original = vtkDataSet::SafeDownCast(surface->GetOutputDataObject(0))->GetNumberOfPoints();
+    Placement where;
+    if (!place(surface->GetOutputPort(), centerlines->GetOutputPort(), where))
+    {
+      std::printf("| %s | (no placement for the tools) | | | | | |\n", name);
+      continue;
+    }
+    for (int level = 1; level <= 6; ++level)
+    {
+      const double estimate = original * std::pow(4.0, level);
+      if (estimate < 5.0e4)
+      {
+        continue;
+      }
+      if (estimate > 1.25 * largest)
+      {
+        break;
+      }
+      vtkNew<vtkLinearSubdivisionFilter> subdivide;
+      subdivide->SetInputConnection(surface->GetOutputPort());
+      subdivide->SetNumberOfSubdivisions(level);
+      subdivide->Update();
+      Tools tools(subdivide->GetOutputPort(), centerlines->GetOutputPort(), where);
+      timeRow(std::string(name) + " | ", subdivide->GetOutput()->GetNumberOfPoints(), tools, repetitions);
+    }
   }
 }
 
@@ -205,7 +385,7 @@ void threadSpeedup(int repetitions, double size)
     return;
   }
   Vessel vessel(size);
-  Tools tools(vessel);
+  Tools tools(vessel.surfacePort(), vessel.centerlinePort(), Placement());
   const std::vector<std::pair<const char*, std::function<void(int)>>> cases = {
     { "warp baseline", [&](int r) { tools.warp(r); } },
     { "stenosis", [&](int r) { tools.stenosis(r); } },
@@ -329,9 +509,12 @@ int main(int argc, char* argv[])
   {
     return peakMemoryChild(std::atof(argv[2]));
   }
+  // The tools still check every output (folded triangles, quality) but print nothing while timed.
+  vtkObject::GlobalWarningDisplayOff();
   const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   const double largest = argc > 2 ? std::atof(argv[2]) : 2.0e6;
   toolsBySize(repetitions, largest);
+  realModels(repetitions, largest);
   threadSpeedup(repetitions, std::min(largest, 1.0e6));
   peakMemory(std::filesystem::read_symlink("/proc/self/exe").string(), std::min(largest, 2.0e6));
   return 0;
