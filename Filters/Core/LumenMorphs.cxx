@@ -376,18 +376,31 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
   , Branches(tree.branches().size())
 {
   const auto& vertices = binding.vertices();
-  // Calls visit(triangle, branch) once for each branch a wall triangle touches (caps are not sections).
+  // Calls visit(triangle, branch, span begin, span end) once for each branch a wall triangle
+  // touches (caps are not sections).
   auto forEachBranch = [&](auto&& visit) {
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
     {
       const auto& tri = mesh.triangles[t];
+      const VertexBinding* v[3] = { &vertices[tri[0]], &vertices[tri[1]], &vertices[tri[2]] };
+      if (v[0]->branch == v[1]->branch && v[1]->branch == v[2]->branch)
+      {
+        if (v[0]->branch >= 0 && (v[0]->cap < 0 || v[1]->cap < 0 || v[2]->cap < 0))
+        {
+          // The usual case: all three on one branch.
+          visit(static_cast<int>(t), v[0]->branch, std::min({ v[0]->s, v[1]->s, v[2]->s }),
+            std::max({ v[0]->s, v[1]->s, v[2]->s }));
+        }
+        continue;
+      }
       for (int k = 0; k < 3; ++k)
       {
-        const auto& v = vertices[tri[k]];
-        if (v.cap < 0 && v.branch >= 0 && !(k > 0 && vertices[tri[0]].branch == v.branch) &&
-          !(k > 1 && vertices[tri[1]].branch == v.branch))
+        if (v[k]->cap < 0 && v[k]->branch >= 0 && !(k > 0 && v[0]->branch == v[k]->branch) &&
+          !(k > 1 && v[1]->branch == v[k]->branch))
         {
-          visit(static_cast<int>(t), v.branch);
+          double begin, end;
+          span(static_cast<int>(t), v[k]->branch, begin, end);
+          visit(static_cast<int>(t), v[k]->branch, begin, end);
         }
       }
     }
@@ -408,9 +421,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     branch.inverseBucketWidth = length > 0.0 ? static_cast<double>(buckets) / length : 1.0;
     branch.bucketStart.assign(buckets + 1, 0);
   }
-  forEachBranch([&](int t, int b) {
-    double begin, end;
-    span(t, b, begin, end);
+  forEachBranch([&](int, int b, double begin, double end) {
     auto& branch = Branches[b];
     branch.widest = std::max(branch.widest, end - begin);
     ++branch.bucketStart[bucket(b, begin) + 1];
@@ -423,11 +434,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     next[b].assign(start.begin(), start.end() - 1);
     Branches[b].triangles.resize(start.back());
   }
-  forEachBranch([&](int t, int b) {
-    double begin, end;
-    span(t, b, begin, end);
-    Branches[b].triangles[next[b][bucket(b, begin)]++] = t;
-  });
+  forEachBranch([&](int t, int b, double begin, double) { Branches[b].triangles[next[b][bucket(b, begin)]++] = t; });
 }
 
 void SectionIndex::span(int t, int b, double& begin, double& end) const

@@ -257,11 +257,25 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
   SurfaceBinding binding;
   binding.Caps = detectCaps(tree, mesh);
   binding.Vertices.resize(mesh.points.size());
+  // Cap vertices go to their cap's end: only the others are searched for.
+  for (const Cap& cap : binding.Caps)
+  {
+    for (int t : cap.triangles)
+    {
+      for (auto id : mesh.triangles[t])
+      {
+        binding.Vertices[id].cap = 0;
+      }
+    }
+  }
   parallelFor(mesh.points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
-      const TreeLocation loc = tree.closestPoint(mesh.points[i]);
-      binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance };
+      if (binding.Vertices[i].cap < 0)
+      {
+        const TreeLocation loc = tree.closestPoint(mesh.points[i]);
+        binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance };
+      }
     }
   });
   for (size_t c = 0; c < binding.Caps.size(); ++c)
