@@ -358,14 +358,16 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
   place.normal = tree.tangent(branch, s);
   if (narrowFirst)
   {
-    index.triangles(branch, s, NarrowSectionMargin * r, place.triangles);
+    place.margin = NarrowSectionMargin * r;
+    index.triangles(branch, s, place.margin, place.triangles);
     const PlaneSection narrow = planeSection(points, triangles, place.triangles, place.center, place.normal);
     if (narrow.closed())
     {
       return narrow;
     }
   }
-  index.triangles(branch, s, WideSectionMargin * r, place.triangles);
+  place.margin = WideSectionMargin * r;
+  index.triangles(branch, s, place.margin, place.triangles);
   return planeSection(points, triangles, place.triangles, place.center, place.normal);
 }
 }
@@ -522,7 +524,9 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   // Section areas add up over the triangles cut, so over the pieces; nearest walls are minima.
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
+  const size_t budget = 4 * Mesh.triangles.size();
   parallelFor(Where.size(), [&](size_t first, size_t last) {
+    std::vector<int> selected;
     for (size_t k = first; k < last; ++k)
     {
       const auto& loc = Where[k];
@@ -539,11 +543,22 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       if (!Measured[k])
       {
         Rest[k] = sectionAt(Tree, Index, Mesh.points, Mesh.triangles, loc.branch, loc.s, narrowFirst, place);
-        place.triangles.shrink_to_fit();
         Measured[k] = 1;
+        if (Kept += place.triangles.size(); Kept > budget)
+        {
+          Kept -= place.triangles.size();
+          std::vector<int>().swap(place.triangles);
+        }
+        place.triangles.shrink_to_fit();
       }
       // The moved section is cut from the triangles that made the rest one.
-      const PlaneSection now = planeSection(after, Mesh.triangles, place.triangles, place.center, place.normal);
+      const std::vector<int>* cut = &place.triangles;
+      if (place.triangles.empty())
+      {
+        Index.triangles(loc.branch, loc.s, place.margin, selected);
+        cut = &selected;
+      }
+      const PlaneSection now = planeSection(after, Mesh.triangles, *cut, place.center, place.normal);
       oldArea[k] = Rest[k].area, newArea[k] = now.area;
       oldNearest[k] = Rest[k].nearest, newNearest[k] = now.nearest;
     }

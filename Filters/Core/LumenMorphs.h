@@ -5,6 +5,7 @@
 #include "Pieces.h"
 #include "SurfaceBinding.h"
 
+#include <atomic>
 #include <limits>
 #include <vector>
 
@@ -164,7 +165,8 @@ struct SectionPlace
 {
   Vec3 center = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();
-  std::vector<int> triangles;
+  double margin = 0.0;        // the triangles' spans reach within this of the place
+  std::vector<int> triangles; // (kept by a SectionMonitor within its budget)
 };
 
 /**
@@ -179,7 +181,11 @@ public:
   SectionMonitor(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh,
     std::vector<TreeLocation> where);
 
-  /** One change per place; places away from every moved vertex keep 1. Not thread-safe. */
+  /**
+   * One change per place; places away from every moved vertex keep 1. Not thread-safe. Each
+   * place keeps the triangles it cuts, as long as all places together keep at most four per
+   * surface triangle; the others select theirs again each time.
+   */
   std::vector<SectionChange> changes(ArrayView<Vec3> after, const Pieces& pieces = Pieces());
 
 private:
@@ -191,6 +197,7 @@ private:
   std::vector<PlaneSection> Rest;
   std::vector<SectionPlace> Places; // each place's plane and the triangles its sections are cut from
   std::vector<char> Measured;
+  std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
 };
 }
 
