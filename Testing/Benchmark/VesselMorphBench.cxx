@@ -15,13 +15,13 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericDataObjectReader.h"
 #include "vtkLinearSubdivisionFilter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -254,7 +254,7 @@ vtkSmartPointer<vtkAlgorithm> reader(const std::filesystem::path& path)
     stl->SetFileName(path.c_str());
     return stl;
   }
-  auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+  auto legacy = vtkSmartPointer<vtkGenericDataObjectReader>::New(); // (any data set type)
   legacy->SetFileName(path.c_str());
   return legacy;
 }
@@ -267,7 +267,11 @@ vtkSmartPointer<vtkAlgorithm> reader(const std::filesystem::path& path)
 bool place(vtkAlgorithmOutput* surfacePort, vtkAlgorithmOutput* centerlinePort, Placement& where)
 {
   vtkPointSet* lines = vtkPointSet::SafeDownCast(centerlinePort->GetProducer()->GetOutputDataObject(0));
-  const vtkIdType n = lines->GetNumberOfPoints();
+  const vtkIdType n = lines ? lines->GetNumberOfPoints() : 0;
+  if (n < 3)
+  {
+    return false;
+  }
   lines->GetPoint(n / 3, where.center.data());
   vtkNew<vtkStenosisFilter> probe;
   probe->SetInputConnection(0, surfacePort);
