@@ -2,6 +2,7 @@
 #include "IdealizedVessel.h"
 #include "Tortuosity.h"
 
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -47,6 +48,48 @@ double maxError(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::
   }
   return e;
 }
+}
+
+TEST(OrientedParticles, PolarRotationIsTheNearestRotation)
+{
+  // Against a Jacobi SVD (U diag(1, 1, det) V^T): random matrices, near-rotations, reflections
+  // and nearly singular ones; the result is a rotation and reaches the same tr(R^T A).
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int i = 0; i < 3000; ++i)
+  {
+    Eigen::Matrix3d A;
+    for (int k = 0; k < 9; ++k)
+    {
+      A(k / 3, k % 3) = g(rng);
+    }
+    if (i % 3 == 0)
+    {
+      const Eigen::Quaterniond q = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized();
+      A = q.toRotationMatrix() * (Eigen::Matrix3d::Identity() + 0.01 * A);
+    }
+    if (i % 5 == 0)
+    {
+      A.col(i % 3) *= 1e-9;
+    }
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d U = svd.matrixU();
+    if ((U * svd.matrixV().transpose()).determinant() < 0.0)
+    {
+      U.col(2) *= -1.0;
+    }
+    const Eigen::Matrix3d expected = U * svd.matrixV().transpose();
+    const Eigen::Matrix3d R = polarRotation(A);
+    ASSERT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12) << i;
+    ASSERT_NEAR(R.determinant(), 1.0, 1e-12) << i;
+    ASSERT_NEAR(R.cwiseProduct(A).sum(), expected.cwiseProduct(A).sum(), 1e-12 * (1.0 + A.norm())) << i;
+    if (svd.singularValues()(1) > 1e-3 * svd.singularValues()(0))
+    {
+      ASSERT_NEAR((R - expected).norm(), 0.0, 1e-9) << i; // unique when the two strongest axes are
+    }
+  }
+  EXPECT_TRUE(polarRotation(Eigen::Matrix3d::Zero()).isIdentity());
+  EXPECT_TRUE(polarRotation(2.0 * Eigen::Matrix3d::Identity()).isApprox(Eigen::Matrix3d::Identity(), 1e-14));
 }
 
 TEST(OrientedParticles, RestStateIsAFixedPoint)
