@@ -297,10 +297,11 @@ namespace
  * The triangles a section plane can cut span its place along the branch, give or take a
  * fraction of the radius: the plane's normal is the smoothed tangent, while vertices project
  * onto the polyline's segments (and real meshes have triangles much longer than the point
- * spacing). The narrow margin is tried first: when its triangles close up around the place they
- * are the section (the wide margin's extra triangles lie beside the plane), else the wide one is.
+ * spacing). The narrow margins are tried first (on curved real centerlines the cut often reaches
+ * 0.1-0.35 radii off the place): when their triangles close up around the place they are the
+ * section (the wide margin's extra triangles lie beside the plane), else the wide one is.
  */
-constexpr double NarrowSectionMargin = 0.05;
+constexpr double NarrowSectionMargins[] = { 0.05, 0.2 };
 constexpr double WideSectionMargin = 0.5;
 
 /** Area and nearest wall distance of a plane section through c (normal n) of some triangles. */
@@ -356,9 +357,13 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
   const double r = tree.radius(branch, s);
   place.center = tree.position(branch, s);
   place.normal = tree.tangent(branch, s);
-  if (narrowFirst)
+  for (const double margin : NarrowSectionMargins)
   {
-    place.margin = NarrowSectionMargin * r;
+    if (!narrowFirst)
+    {
+      break;
+    }
+    place.margin = margin * r;
     index.triangles(branch, s, place.margin, place.triangles);
     const PlaneSection narrow = planeSection(points, triangles, place.triangles, place.center, place.normal);
     if (narrow.closed())

@@ -3,6 +3,7 @@ import os
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -22,18 +23,23 @@ port = free_port()
 pvserver = os.path.join(os.path.dirname(sys.executable), "pvserver")
 if not os.path.exists(pvserver):
     pvserver = "pvserver"
+# The server's output goes to a file: an unread pipe would block it once full.
+log = tempfile.TemporaryFile()
 server = subprocess.Popen([pvserver, "--server-port=%d" % port, "--force-offscreen-rendering"],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=os.environ.copy())
+                          stdout=log, stderr=subprocess.STDOUT, env=os.environ.copy())
 try:
-    connection = None
-    for attempt in range(60):
-        time.sleep(0.5)
-        try:
-            connection = Connect("localhost", port)
-            if connection:
-                break
-        except Exception:
-            connection = None
+    # Connect once the server says it listens (Connect itself waits up to its timeout).
+    def server_output():
+        log.seek(0)
+        return log.read().decode(errors="replace")
+
+    for attempt in range(240):
+        if server.poll() is not None or "Accepting connection" in server_output():
+            break
+        time.sleep(0.25)
+    connection = Connect("localhost", port, timeout=60) if server.poll() is None else None
+    if connection is None:
+        print(server_output())
     vt.check(connection is not None, "connected to pvserver on port %d" % port)
     vt.require_plugin()
 
