@@ -9,9 +9,6 @@
 
 namespace vesselmorph
 {
-template <class T>
-class SharedArray;
-
 /** @brief A read-only view of contiguous elements: of a std::vector, a SharedArray or raw memory. */
 template <class T>
 class ArrayView
@@ -28,20 +25,16 @@ public:
     , Size(values.size())
   {
   }
-  ArrayView(const SharedArray<T>& values)
-    : Data(values.data())
-    , Size(values.size())
-  {
-  }
-
   const T* data() const { return Data; }
   std::size_t size() const { return Size; }
   bool empty() const { return Size == 0; }
   const T& operator[](std::size_t i) const { return Data[i]; }
   const T* begin() const { return Data; }
   const T* end() const { return Data + Size; }
+  const T& front() const { return Data[0]; }
+  const T& back() const { return Data[Size - 1]; }
 
-private:
+protected:
   const T* Data = nullptr;
   std::size_t Size = 0;
 };
@@ -52,7 +45,7 @@ private:
  * elements into its own storage first, so borrowed memory is never written.
  */
 template <class T>
-class SharedArray
+class SharedArray : public ArrayView<T>
 {
 public:
   SharedArray() = default;
@@ -112,18 +105,7 @@ public:
     }
   }
 
-  bool borrowed() const { return static_cast<bool>(Keeper); }
-  const T* data() const { return Data; }
-  std::size_t size() const { return Size; }
-  bool empty() const { return Size == 0; }
-  const T& operator[](std::size_t i) const { return Data[i]; }
-  const T* begin() const { return Data; }
-  const T* end() const { return Data + Size; }
-  const T& front() const { return Data[0]; }
-  const T& back() const { return Data[Size - 1]; }
-
   // Writing (to the array's own storage; reading never copies).
-  T* mutableData() { return own().data(); }
   void push_back(const T& value) { own().push_back(value), point(); }
   template <class... Args>
   void emplace_back(Args&&... args)
@@ -131,7 +113,6 @@ public:
     own().emplace_back(std::forward<Args>(args)...), point();
   }
   void resize(std::size_t size) { own().resize(size), point(); }
-  void reserve(std::size_t size) { own().reserve(size), point(); }
   void assign(std::size_t size, const T& value) { own().assign(size, value), point(); }
   void append(std::size_t count, const T& value) { own().insert(Owned.end(), count, value), point(); }
   void clear() { own().clear(), point(); }
@@ -153,10 +134,10 @@ private:
     Size = Owned.size();
   }
 
+  using ArrayView<T>::Data;
+  using ArrayView<T>::Size;
   std::vector<T> Owned;
   std::shared_ptr<const void> Keeper; // set while borrowing
-  const T* Data = nullptr;
-  std::size_t Size = 0;
 };
 }
 
