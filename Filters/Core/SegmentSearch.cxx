@@ -7,7 +7,7 @@ namespace vesselmorph
 {
 namespace
 {
-constexpr int LeafSize = 8;
+constexpr int LeafSize = 16;
 // Median splits keep the tree balanced: a search holds at most its depth plus one pending nodes.
 constexpr int MaxPending = 64;
 }
