@@ -15,7 +15,6 @@
 #include "vtkSMPTools.h"
 #include "vtkType.h"
 
-#include <algorithm>
 #include <memory>
 
 class vtkDataSet;
