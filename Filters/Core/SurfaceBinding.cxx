@@ -257,27 +257,7 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
   SurfaceBinding binding;
   binding.Caps = detectCaps(tree, mesh);
   binding.Vertices.resize(mesh.points.size());
-  // Cap vertices go to their cap's end: only the others are searched for.
-  for (const Cap& cap : binding.Caps)
-  {
-    for (int t : cap.triangles)
-    {
-      for (auto id : mesh.triangles[t])
-      {
-        binding.Vertices[id].cap = 0;
-      }
-    }
-  }
-  parallelFor(mesh.points.size(), [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
-    {
-      if (binding.Vertices[i].cap < 0)
-      {
-        const TreeLocation loc = tree.closestPoint(mesh.points[i]);
-        binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance };
-      }
-    }
-  });
+  // Cap vertices (rim included) go to the end their cap closes; only the others are searched for.
   for (size_t c = 0; c < binding.Caps.size(); ++c)
   {
     const Cap& cap = binding.Caps[c];
@@ -297,6 +277,16 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
       }
     }
   }
+  parallelFor(mesh.points.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+    {
+      if (binding.Vertices[i].cap < 0)
+      {
+        const TreeLocation loc = tree.closestPoint(mesh.points[i]);
+        binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance };
+      }
+    }
+  });
   return binding;
 }
 
@@ -304,9 +294,8 @@ double SurfaceBinding::checkFit(const VesselTree& tree) const
 {
   // A median of a few thousand evenly spread vertices tells a factor of 4 as well as all of them.
   constexpr size_t Sampled = 8192;
-  std::vector<double> ratios;
-  for (size_t stride = std::max<size_t>(1, Vertices.size() / Sampled); ratios.empty(); stride = 1)
-  {
+  auto ratiosEvery = [&](size_t stride) {
+    std::vector<double> ratios;
     for (size_t i = 0; i < Vertices.size(); i += stride)
     {
       const auto& v = Vertices[i];
@@ -315,10 +304,13 @@ double SurfaceBinding::checkFit(const VesselTree& tree) const
         ratios.push_back(v.distance / tree.radius(v.branch, v.s));
       }
     }
-    if (stride == 1)
-    {
-      break;
-    }
+    return ratios;
+  };
+  const size_t stride = std::max<size_t>(1, Vertices.size() / Sampled);
+  std::vector<double> ratios = ratiosEvery(stride);
+  if (ratios.empty() && stride > 1)
+  {
+    ratios = ratiosEvery(1); // the few wall vertices may all fall between the samples
   }
   if (ratios.empty())
   {
