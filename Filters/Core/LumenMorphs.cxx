@@ -297,83 +297,286 @@ namespace
  * The triangles a section plane can cut span its place along the branch, give or take a
  * fraction of the radius: the plane's normal is the smoothed tangent, while vertices project
  * onto the polyline's segments (and real meshes have triangles much longer than the point
- * spacing). The narrow margins are tried first (on curved real centerlines the cut often reaches
- * 0.1-0.35 radii off the place): when their triangles close up around the place they are the
- * section (the wide margin's extra triangles lie beside the plane), else the wide one is.
+ * spacing; on curved real centerlines the cut reaches 0.1-0.35 radii off the place). A section
+ * is the loop walked from a cut triangle beginning nearest the place (the seed margins, tried in
+ * turn) over the triangles spanning the place within the wide margin. Where that loop does not
+ * close around the place (at junctions, say), it is cut from every triangle spanning it instead:
+ * those of a narrow margin when they close up, else of the wide one.
  */
+constexpr double SeedMargins[] = { 0.05, 0.2, 0.5 };
 constexpr double NarrowSectionMargins[] = { 0.05, 0.2 };
 constexpr double WideSectionMargin = 0.5;
 
-/** Area and nearest wall distance of a plane section through c (normal n) of some triangles. */
-PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
-  const std::vector<int>& selected, const Vec3& c, const Vec3& n)
+/** @brief A section plane, and a direction in it for the ray that tells whether a loop surrounds its centre. */
+struct Plane
 {
-  PlaneSection section;
-  for (int t : selected)
+  Plane(const Vec3& c, const Vec3& n)
+    : center(c)
+    , normal(n)
+    , ray(n.unitOrthogonal())
+    , side(n.cross(ray))
   {
-    const auto& tri = triangles[t];
-    double d[3];
+  }
+  double distance(const Vec3& x) const { return (x - center).dot(normal); }
+  /**
+   * The signed distances of a triangle's vertices, and which are above the plane (bit k for
+   * vertex k; a point exactly on the plane counts as above it): 0 or 7 when it misses it.
+   */
+  unsigned sides(ArrayView<Vec3> points, const Triangle& tri, double d[3]) const
+  {
+    unsigned above = 0;
     for (int k = 0; k < 3; ++k)
     {
-      d[k] = (points[tri[k]] - c).dot(n);
+      d[k] = distance(points[tri[k]]);
+      above |= (d[k] >= 0.0 ? 1u : 0u) << k;
     }
-    Vec3 crossing[2];
-    int found = 0;
-    for (int k = 0; k < 3 && found < 2; ++k)
+    return above;
+  }
+  bool cuts(ArrayView<Vec3> points, const Triangle& tri) const
+  {
+    double d[3];
+    const unsigned above = sides(points, tri, d);
+    return above != 0 && above != 7;
+  }
+  Vec3 center, normal, ray, side;
+};
+
+/**
+ * Adds the cut of triangle `tri` (its vertices at signed distances d from the plane) to a
+ * section; `crossed` receives the two edges the plane crosses (k: from tri[k] to tri[k + 1]).
+ * False when the plane misses the triangle.
+ */
+bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Triangle& tri, const double d[3], const Plane& plane,
+  int crossed[2])
+{
+  Vec3 crossing[2];
+  int found = 0;
+  for (int k = 0; k < 3 && found < 2; ++k)
+  {
+    const double a = d[k], b = d[(k + 1) % 3];
+    if ((a >= 0.0) != (b >= 0.0))
     {
-      const double a = d[k], b = d[(k + 1) % 3];
-      if ((a >= 0.0) != (b >= 0.0)) // a point exactly on the plane counts as above it
-      {
-        const double w = a / (a - b);
-        crossing[found++] = points[tri[k]] + w * (points[tri[(k + 1) % 3]] - points[tri[k]]);
-      }
+      const double w = a / (a - b);
+      crossed[found] = k;
+      crossing[found++] = points[tri[k]] + w * (points[tri[(k + 1) % 3]] - points[tri[k]]);
     }
-    if (found < 2)
+  }
+  if (found < 2)
+  {
+    return false;
+  }
+  // Orient the segment like the section loop of an outward-facing surface, then add the
+  // signed area of the triangle it spans with the centre.
+  const Vec3& c = plane.center;
+  const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
+  if ((crossing[1] - crossing[0]).dot(plane.normal.cross(normal)) < 0.0)
+  {
+    std::swap(crossing[0], crossing[1]);
+  }
+  section.area += 0.5 * (crossing[0] - c).cross(crossing[1] - c).dot(plane.normal);
+  const Vec3 ab = crossing[1] - crossing[0];
+  section.gap += ab;
+  section.perimeter += ab.norm();
+  const double u = ab.squaredNorm() > 0.0 ? std::clamp((c - crossing[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  section.nearest = std::min(section.nearest, (crossing[0] + u * ab - c).norm());
+  const double y0 = (crossing[0] - c).dot(plane.side), y1 = (crossing[1] - c).dot(plane.side);
+  if ((y0 >= 0.0) != (y1 >= 0.0))
+  {
+    const double x0 = (crossing[0] - c).dot(plane.ray), x1 = (crossing[1] - c).dot(plane.ray);
+    section.rayCrossings += x0 + (x1 - x0) * y0 / (y0 - y1) > 0.0;
+  }
+  return true;
+}
+
+/**
+ * Area and nearest wall distance of a plane section of some triangles; `cut`, when given,
+ * receives those the plane cuts.
+ */
+PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles, const std::vector<int>& selected,
+  const Plane& plane, std::vector<CutTriangle>* cut = nullptr)
+{
+  PlaneSection section;
+  int crossed[2];
+  double d[3];
+  for (int t : selected)
+  {
+    const unsigned above = plane.sides(points, triangles[t], d);
+    if (addCut(section, points, triangles[t], d, plane, crossed) && cut)
     {
-      continue;
+      cut->push_back({ t, static_cast<unsigned char>(above) });
     }
-    // Orient the segment like the section loop of an outward-facing surface, then add the
-    // signed area of the triangle it spans with the centre.
-    const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
-    if ((crossing[1] - crossing[0]).dot(n.cross(normal)) < 0.0)
-    {
-      std::swap(crossing[0], crossing[1]);
-    }
-    section.area += 0.5 * (crossing[0] - c).cross(crossing[1] - c).dot(n);
-    const Vec3 ab = crossing[1] - crossing[0];
-    section.gap += ab;
-    section.perimeter += ab.norm();
-    const double u = ab.squaredNorm() > 0.0 ? std::clamp((c - crossing[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-    section.nearest = std::min(section.nearest, (crossing[0] + u * ab - c).norm());
   }
   return section;
 }
 
-/** The section at a tree place: from the narrow span when `narrowFirst` and it closes up, else
- * from the wide one. `place` receives the plane and the triangles cut. */
+/**
+ * The section cut from the triangles of an earlier cut, when each still has its vertices on the
+ * same sides of the plane (so that the plane crosses the same edges: the same chain of
+ * triangles). False, with `section` undefined, when one has not.
+ */
+bool sameCut(ArrayView<Vec3> points, ArrayView<Triangle> triangles, const std::vector<CutTriangle>& earlier,
+  const Plane& plane, PlaneSection& section)
+{
+  section = PlaneSection();
+  int crossed[2];
+  double d[3];
+  for (const auto& cut : earlier)
+  {
+    if (plane.sides(points, triangles[cut.triangle], d) != cut.sides)
+    {
+      return false;
+    }
+    addCut(section, points, triangles[cut.triangle], d, plane, crossed);
+  }
+  return !earlier.empty();
+}
+
+/**
+ * Walks the plane's cut across the edges it crosses from `seed` (a triangle it cuts) both ways,
+ * each until an edge without exactly one triangle across or a triangle `accept` refuses, or
+ * until back at the seed; adds the triangles to `section` and to `cut`. True when it came back:
+ * the piece of the cut is a loop.
+ */
+template <class Accept>
+bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles, int seed,
+  const Plane& plane, Accept&& accept, PlaneSection& section, std::vector<CutTriangle>& cut)
+{
+  int crossed[2];
+  double d[3];
+  unsigned above = plane.sides(points, triangles[seed], d);
+  if (!accept(seed) || !addCut(section, points, triangles[seed], d, plane, crossed))
+  {
+    return false;
+  }
+  cut.push_back({ seed, static_cast<unsigned char>(above) });
+  const int seedExits[2] = { crossed[0], crossed[1] };
+  for (const int firstExit : seedExits)
+  {
+    int t = seed, exit = firstExit;
+    for (size_t steps = 0; steps < triangles.size(); ++steps)
+    {
+      const std::int64_t a = triangles[t][exit], b = triangles[t][(exit + 1) % 3];
+      const int next = index.across(t, exit);
+      if (next == seed)
+      {
+        return true;
+      }
+      if (next < 0 || !accept(next))
+      {
+        break;
+      }
+      const auto& tri = triangles[next];
+      above = plane.sides(points, tri, d);
+      addCut(section, points, tri, d, plane, crossed); // (entered across a crossed edge: it is cut)
+      cut.push_back({ next, static_cast<unsigned char>(above) });
+      // Leave by the other crossed edge than the one entered by, (a, b).
+      const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
+      exit = (c == a && e == b) || (c == b && e == a) ? crossed[1] : crossed[0];
+      t = next;
+    }
+  }
+  return false;
+}
+
+/**
+ * The section walked from the triangles of an earlier cut that the plane still cuts: each piece
+ * of the cut through them, both ways until it closes or `accept` refuses; a piece that closes
+ * from the first of them is the section (as a loop at rest was). False when the plane cuts none.
+ */
+template <class Accept>
+bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
+  const std::vector<CutTriangle>& earlier, const Plane& plane, Accept&& accept, PlaneSection& section,
+  std::vector<CutTriangle>& walked)
+{
+  section = PlaneSection();
+  walked.clear();
+  std::vector<char> done(earlier.size(), 0); // on a piece walked already
+  for (size_t i = 0; i < earlier.size(); ++i)
+  {
+    if (done[i] || !plane.cuts(points, triangles[earlier[i].triangle]))
+    {
+      continue;
+    }
+    const size_t from = walked.size();
+    if (walkCut(index, points, triangles, earlier[i].triangle, plane, accept, section, walked) && from == 0)
+    {
+      break;
+    }
+    for (size_t j = from; j < walked.size(); ++j)
+    {
+      const auto found = std::lower_bound(earlier.begin(), earlier.end(), walked[j].triangle,
+        [](const CutTriangle& a, int t) { return a.triangle < t; });
+      if (found != earlier.end() && found->triangle == walked[j].triangle)
+      {
+        done[found - earlier.begin()] = 1;
+      }
+    }
+  }
+  return !walked.empty();
+}
+
+/**
+ * The section loop around a tree place, walked from the first cut triangle of the branch whose
+ * span begins nearest the place (within the seed margins in turn) over the triangles spanning
+ * the place within the wide margin; `loop` receives its triangles. False when there is none, or
+ * its cut does not close around the place.
+ */
+bool walkedSection(const VesselTree& tree, const SectionIndex& index, ArrayView<Vec3> points,
+  ArrayView<Triangle> triangles, int branch, double s, const Plane& plane, PlaneSection& section,
+  std::vector<CutTriangle>& loop)
+{
+  const double r = tree.radius(branch, s);
+  auto inSpan = [&](int t) { return index.spans(t, branch, s, WideSectionMargin * r); };
+  for (const double margin : SeedMargins)
+  {
+    const int seed = index.findTriangle(
+      branch, s, margin * r, [&](int t) { return plane.cuts(points, triangles[t]) && inSpan(t); });
+    if (seed >= 0)
+    {
+      section = PlaneSection();
+      loop.clear();
+      return walkCut(index, points, triangles, seed, plane, inSpan, section, loop) && section.closed() &&
+        section.surroundsCenter();
+    }
+  }
+  return false;
+}
+
+/**
+ * The section at a tree place: its walked loop when `whole` (the surface is not split into
+ * pieces, whose loops would end at the piece's border) and it closes around the place, else from
+ * every triangle spanning it. `place` receives the plane, the margin of those triangles and the
+ * triangles cut, by index.
+ */
 PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayView<Vec3> points,
-  ArrayView<Triangle> triangles, int branch, double s, bool narrowFirst, SectionPlace& place)
+  ArrayView<Triangle> triangles, int branch, double s, bool whole, SectionPlace& place)
 {
   const double r = tree.radius(branch, s);
   place.center = tree.position(branch, s);
   place.normal = tree.tangent(branch, s);
-  for (const double margin : NarrowSectionMargins)
+  const Plane plane(place.center, place.normal);
+  PlaneSection section;
+  place.margin = WideSectionMargin * r;
+  if (!(whole && walkedSection(tree, index, points, triangles, branch, s, plane, section, place.cut)))
   {
-    if (!narrowFirst)
+    std::vector<int> spanning;
+    auto cutSpanning = [&](double margin) {
+      place.margin = margin * r;
+      index.triangles(branch, s, place.margin, spanning);
+      place.cut.clear();
+      section = planeSection(points, triangles, spanning, plane, &place.cut);
+      return section.closed();
+    };
+    const bool narrowCloses = whole &&
+      std::any_of(std::begin(NarrowSectionMargins), std::end(NarrowSectionMargins), cutSpanning);
+    if (!narrowCloses)
     {
-      break;
-    }
-    place.margin = margin * r;
-    index.triangles(branch, s, place.margin, place.triangles);
-    const PlaneSection narrow = planeSection(points, triangles, place.triangles, place.center, place.normal);
-    if (narrow.closed())
-    {
-      return narrow;
+      cutSpanning(WideSectionMargin);
     }
   }
-  place.margin = WideSectionMargin * r;
-  index.triangles(branch, s, place.margin, place.triangles);
-  return planeSection(points, triangles, place.triangles, place.center, place.normal);
+  std::sort(place.cut.begin(), place.cut.end(),
+    [](const CutTriangle& a, const CutTriangle& b) { return a.triangle < b.triangle; });
+  return section;
 }
 }
 
@@ -381,6 +584,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
   : Binding(binding)
   , Mesh(mesh)
   , Branches(tree.branches().size())
+  , Neighbours(triangleNeighbours(mesh.triangles, mesh.points.size()))
 {
   const auto& vertices = binding.vertices();
   // Calls visit(triangle, branch, span begin, span end) once for each branch a wall triangle
@@ -458,6 +662,23 @@ void SectionIndex::span(int t, int b, double& begin, double& end) const
   }
 }
 
+bool SectionIndex::spans(int t, int b, double s, double margin) const
+{
+  const auto& vertices = Binding.vertices();
+  bool wall = false, before = false, after = false; // a wall vertex of b; a vertex of b within s + margin; within s - margin
+  for (auto id : Mesh.triangles[t])
+  {
+    const auto& v = vertices[id];
+    if (v.branch == b)
+    {
+      wall = wall || v.cap < 0;
+      before = before || v.s <= s + margin;
+      after = after || v.s >= s - margin;
+    }
+  }
+  return wall && before && after;
+}
+
 size_t SectionIndex::bucket(int b, double s) const
 {
   const auto& branch = Branches[b];
@@ -525,13 +746,15 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   pieces.max(movedLast);
   // A piece's share of a section never closes up: split surfaces always take the wide span,
   // so that every piece cuts the triangles the whole surface would.
-  const bool narrowFirst = !pieces.split();
+  const bool whole = !pieces.split();
   // Section areas add up over the triangles cut, so over the pieces; nearest walls are minima.
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   const size_t budget = 4 * Mesh.triangles.size();
+  SameCut = 0, Walked = 0, Spanning = 0;
   parallelFor(Where.size(), [&](size_t first, size_t last) {
-    std::vector<int> selected;
+    std::vector<CutTriangle> walked;
+    std::vector<int> spanning;
     for (size_t k = first; k < last; ++k)
     {
       const auto& loc = Where[k];
@@ -547,23 +770,38 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       SectionPlace& place = Places[k];
       if (!Measured[k])
       {
-        Rest[k] = sectionAt(Tree, Index, Mesh.points, Mesh.triangles, loc.branch, loc.s, narrowFirst, place);
+        Rest[k] = sectionAt(Tree, Index, Mesh.points, Mesh.triangles, loc.branch, loc.s, whole, place);
         Measured[k] = 1;
-        if (Kept += place.triangles.size(); Kept > budget)
+        if (Kept += place.cut.size(); Kept > budget)
         {
-          Kept -= place.triangles.size();
-          std::vector<int>().swap(place.triangles);
+          Kept -= place.cut.size();
+          std::vector<CutTriangle>().swap(place.cut);
         }
-        place.triangles.shrink_to_fit();
+        place.cut.shrink_to_fit();
       }
-      // The moved section is cut from the triangles that made the rest one.
-      const std::vector<int>* cut = &place.triangles;
-      if (place.triangles.empty())
+      const Plane plane(place.center, place.normal);
+      // Usually no vertex of the rest cut crosses the plane: the same triangles are cut. Else, on a
+      // whole surface, the cut moved along the wall: walk it from the rest cut's triangles still
+      // cut, or (moved off them all) as at rest. Else (split surfaces, or no loop around the
+      // place): every triangle spanning the place.
+      PlaneSection now;
+      auto inSpan = [&](int t) { return Index.spans(t, loc.branch, loc.s, WideSectionMargin * r); };
+      if (sameCut(after, Mesh.triangles, place.cut, plane, now))
       {
-        Index.triangles(loc.branch, loc.s, place.margin, selected);
-        cut = &selected;
+        ++SameCut;
       }
-      const PlaneSection now = planeSection(after, Mesh.triangles, *cut, place.center, place.normal);
+      else if (whole &&
+        (walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, walked) ||
+          walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked)))
+      {
+        ++Walked;
+      }
+      else
+      {
+        ++Spanning;
+        Index.triangles(loc.branch, loc.s, place.margin, spanning);
+        now = planeSection(after, Mesh.triangles, spanning, plane);
+      }
       oldArea[k] = Rest[k].area, newArea[k] = now.area;
       oldNearest[k] = Rest[k].nearest, newNearest[k] = now.nearest;
     }

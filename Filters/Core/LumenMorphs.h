@@ -103,9 +103,11 @@ std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> tria
 int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
 
 /**
- * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins:
- * the triangles that a section plane normal to the centerline can cut at a place are those
- * spanning it. Built once per surface binding, in linear time; holds references to both.
+ * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,
+ * and the triangles across each triangle's edges: the triangles that a section plane normal to
+ * the centerline can cut at a place are those spanning it, and its section loop is found by
+ * walking from one cut triangle to the next. Built once per surface binding, in linear time;
+ * holds references to both.
  */
 class SectionIndex
 {
@@ -113,9 +115,16 @@ public:
   SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh);
   /** The triangles of `branch` whose span contains s (within `margin`). */
   void triangles(int branch, double s, double margin, std::vector<int>& out) const;
+  /** Whether triangle t is a wall triangle of `branch` whose span reaches within `margin` of s. */
+  bool spans(int t, int branch, double s, double margin) const;
+  /** The first triangle of `branch` whose span begins within `margin` of s that `accept`s, or -1. */
+  template <class Accept>
+  int findTriangle(int branch, double s, double margin, Accept&& accept) const;
+  /** The triangle across edge (tri[k], tri[k + 1]) of triangle t; -1 at boundary and non-manifold edges. */
+  int across(int t, int k) const { return Neighbours[t][k]; }
 
 private:
-  /** Arc-length span of triangle t on branch b (over its vertices bound to b). */
+  /** Arc-length span of triangle t on branch b (over its wall vertices bound to b; empty if none). */
   void span(int t, int b, double& begin, double& end) const;
   size_t bucket(int b, double s) const;
 
@@ -129,12 +138,29 @@ private:
     double widest = 0.0; // the longest span
   };
   std::vector<BranchBuckets> Branches;
+  std::vector<std::array<int, 3>> Neighbours;
 };
+
+template <class Accept>
+int SectionIndex::findTriangle(int b, double s, double margin, Accept&& accept) const
+{
+  const auto& branch = Branches[b];
+  const size_t first = branch.bucketStart[bucket(b, s - margin)], last = branch.bucketStart[bucket(b, s + margin) + 1];
+  for (size_t k = first; k < last; ++k)
+  {
+    if (accept(branch.triangles[k]))
+    {
+      return branch.triangles[k];
+    }
+  }
+  return -1;
+}
 
 /**
  * Lumen area at tree places: the plane section normal to the centerline of the wall triangles of
- * the place's branch that span it; NaN where that section is not closed (inside junctions, where
- * the wall belongs to several branches, or past the ends).
+ * the place's branch that span it (the loop around the place, walked from triangle to triangle,
+ * else every triangle spanning it); NaN where that section is not closed (inside junctions,
+ * where the wall belongs to several branches, or past the ends).
  */
 std::vector<double> sectionAreas(const VesselTree& tree, const SectionIndex& index, const SurfaceMesh& mesh,
   const std::vector<TreePoint>& where);
@@ -157,16 +183,25 @@ struct PlaneSection
   double nearest = std::numeric_limits<double>::infinity(); // nearest wall distance from the centre
   Vec3 gap = Vec3::Zero(); // sum of the oriented segments: zero when they close up
   double perimeter = 0.0;
+  int rayCrossings = 0; // of the segments with a ray in the plane from the centre: odd around it
   bool closed() const { return perimeter > 0.0 && gap.norm() <= 1e-6 * perimeter; }
+  bool surroundsCenter() const { return rayCrossings % 2 == 1; }
 };
 
-/** @brief A section plane at a tree place and the wall triangles its sections are cut from. */
+/** @brief A triangle a plane cuts, and which of its vertices lie above the plane (bit k: vertex k). */
+struct CutTriangle
+{
+  int triangle = -1;
+  unsigned char sides = 0;
+};
+
+/** @brief A section plane at a tree place and the wall triangles its rest section cut. */
 struct SectionPlace
 {
   Vec3 center = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();
-  double margin = 0.0;        // the triangles' spans reach within this of the place
-  std::vector<int> triangles; // (kept by a SectionMonitor within its budget)
+  double margin = 0.0;          // of the triangles spanning the place, when the loop walked did not close
+  std::vector<CutTriangle> cut; // by index (kept by a SectionMonitor within its budget)
 };
 
 /**
@@ -183,10 +218,22 @@ public:
 
   /**
    * One change per place; places away from every moved vertex keep 1. Not thread-safe. Each
-   * place keeps the triangles it cuts, as long as all places together keep at most four per
-   * surface triangle; the others select theirs again each time.
+   * place keeps the triangles its rest section cut, as long as all places together keep at most
+   * four per surface triangle. A moved section is walked from those it still cuts, both ways
+   * along each piece of the cut until the piece closes or leaves the branch or the span; where
+   * the wall moved off every one of them (or they were not kept), it is cut from every triangle
+   * spanning the place.
    */
   std::vector<SectionChange> changes(ArrayView<Vec3> after, const Pieces& pieces = Pieces());
+
+  /** @brief How the last `changes` found the moved sections it measured. */
+  struct Counts
+  {
+    size_t sameCut = 0;  // the rest cut's triangles, no vertex of them across the plane
+    size_t walked = 0;   // walked from the rest cut's triangles still cut
+    size_t spanning = 0; // from every triangle spanning the place
+  };
+  Counts lastCounts() const { return { SameCut, Walked, Spanning }; }
 
 private:
   const VesselTree& Tree;
@@ -198,6 +245,7 @@ private:
   std::vector<SectionPlace> Places; // each place's plane and the triangles its sections are cut from
   std::vector<char> Measured;
   std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
+  std::atomic<size_t> SameCut{ 0 }, Walked{ 0 }, Spanning{ 0 };
 };
 }
 

@@ -44,6 +44,58 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles)
   return report;
 }
 
+std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices)
+{
+  std::vector<std::array<int, 3>> across(triangles.size(), { -1, -1, -1 });
+  // Half-edges (3 t + k) grouped by their smaller vertex: the two sides of an edge meet there.
+  std::vector<std::uint32_t> start(vertices + 1, 0);
+  for (const auto& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++start[std::min(tri[k], tri[(k + 1) % 3]) + 1];
+    }
+  }
+  for (std::size_t v = 0; v < vertices; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<std::uint32_t> halfEdges(start.back()), next(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      halfEdges[next[std::min(triangles[t][k], triangles[t][(k + 1) % 3])]++] = static_cast<std::uint32_t>(3 * t + k);
+    }
+  }
+  auto otherEnd = [&](std::uint32_t h) {
+    const auto& tri = triangles[h / 3];
+    return std::max(tri[h % 3], tri[(h % 3 + 1) % 3]);
+  };
+  for (std::size_t v = 0; v < vertices; ++v)
+  {
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+    {
+      // The one other half-edge to the same vertex, if exactly one.
+      int uses = 1;
+      std::uint32_t twin = 0;
+      for (std::uint32_t j = start[v]; j < start[v + 1]; ++j)
+      {
+        if (j != i && otherEnd(halfEdges[j]) == otherEnd(halfEdges[i]))
+        {
+          ++uses;
+          twin = halfEdges[j];
+        }
+      }
+      if (uses == 2)
+      {
+        across[halfEdges[i] / 3][halfEdges[i] % 3] = static_cast<int>(twin / 3);
+      }
+    }
+  }
+  return across;
+}
+
 double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles)
 {
   double volume = 0.0;

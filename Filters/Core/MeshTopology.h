@@ -23,6 +23,12 @@ struct EdgeReport
 
 EdgeReport edgeReport(ArrayView<Triangle> triangles);
 
+/**
+ * For each triangle, the triangle across each of its edges (tri[k], tri[k + 1]); -1 at boundary
+ * and non-manifold edges. Linear time (a counting sort of the edges by their smaller vertex).
+ */
+std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices);
+
 /** Signed volume enclosed by a closed triangle mesh (positive for outward orientation). */
 double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles);
 }

@@ -178,10 +178,12 @@ struct SplitPieces : Pieces
 };
 }
 
-TEST(Sections, NarrowSpanGivesTheWideSpansSections)
+TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
 {
-  // Along a bent tube, an aneurysm (walls moved along the vessel too) and a stenosis: the
-  // sections cut from the narrow span where it closes up are those of the wide span.
+  // Along a bent tube, an aneurysm (walls moved along the vessel too), a stenosis and the wall
+  // shifted along the vessel by a third of a ring spacing (so that vertices cross every plane):
+  // the sections walked over the wall, from the rest cut's triangles, are those cut from every
+  // triangle spanning the place (what a piece of a split surface takes).
   auto t = tube(VesselShape::Curved);
   std::vector<TreeLocation> where;
   for (double s = 0.5; s < 20.0; s += 0.25)
@@ -196,18 +198,43 @@ TEST(Sections, NarrowSpanGivesTheWideSpansSections)
   st.center = { 0, 13.0 };
   st.areaReduction = 70.0;
   st.width = 1.0;
-  for (const auto& after : { applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a),
-         applyStenosis(t.tree, t.binding, t.mesh, st) })
+  std::vector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end());
+  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0; // about the triangles' length along the tube
+  for (size_t i = 0; i < shifted.size(); ++i)
   {
-    const auto narrow = SectionMonitor(t.tree, t.binding, t.mesh, where).changes(after);
-    const auto wide = SectionMonitor(t.tree, t.binding, t.mesh, where).changes(after, SplitPieces());
+    const auto& v = t.binding.vertices()[i];
+    if (v.cap < 0)
+    {
+      shifted[i] += (ringSpacing / 3.0) * t.tree.tangent(v.branch, v.s);
+    }
+  }
+  const std::vector<Vec3> aneurysm = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
+  const std::vector<Vec3> stenosis = applyStenosis(t.tree, t.binding, t.mesh, st);
+  for (const std::vector<Vec3>* after : { &aneurysm, &stenosis, static_cast<const std::vector<Vec3>*>(&shifted) })
+  {
+    SectionMonitor whole(t.tree, t.binding, t.mesh, where);
+    const auto walked = whole.changes(*after);
+    SectionMonitor piece(t.tree, t.binding, t.mesh, where);
+    const auto spanning = piece.changes(*after, SplitPieces());
     int changed = 0;
     for (size_t k = 0; k < where.size(); ++k)
     {
-      EXPECT_NEAR(narrow[k].areaScale, wide[k].areaScale, 1e-12) << "s = " << where[k].s;
-      EXPECT_NEAR(narrow[k].radiusScale, wide[k].radiusScale, 1e-12) << "s = " << where[k].s;
-      changed += std::abs(narrow[k].areaScale - 1.0) > 0.05;
+      EXPECT_NEAR(walked[k].areaScale, spanning[k].areaScale, 1e-12) << "s = " << where[k].s;
+      EXPECT_NEAR(walked[k].radiusScale, spanning[k].radiusScale, 1e-12) << "s = " << where[k].s;
+      changed += std::abs(walked[k].areaScale - 1.0) > 0.05;
     }
-    EXPECT_GT(changed, 8); // the morphs changed sections
+    // The whole surface found every section without a scan of the spanning triangles.
+    const auto counts = whole.lastCounts();
+    EXPECT_EQ(counts.spanning, 0u);
+    if (after == &shifted)
+    {
+      // Planes less than a third of a ring spacing ahead of a ring have vertices moved across.
+      EXPECT_GT(counts.walked, where.size() / 4);
+      EXPECT_EQ(counts.walked + counts.sameCut, where.size());
+    }
+    else
+    {
+      EXPECT_GT(changed, 8); // the morph changed sections
+    }
   }
 }

@@ -62,6 +62,64 @@ TEST(MeshTopology, OpenTubeHasTwoRingsOfBoundaryEdges)
   EXPECT_EQ(edgeReport(wall).nonManifoldEdges, 0);
 }
 
+TEST(MeshTopology, TriangleNeighboursShareTheirEdge)
+{
+  VesselParameters p;
+  p.resolution = 16;
+  auto mesh = sweptTube(idealizedCenterline(p), p.resolution);
+  const auto across = triangleNeighbours(mesh.triangles, mesh.points.size());
+  ASSERT_EQ(across.size(), mesh.triangles.size());
+  auto hasEdge = [&](int t, std::int64_t a, std::int64_t b) {
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      if ((tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      // Closed: every edge has its one triangle across, and that triangle has the edge.
+      const int n = across[t][k];
+      ASSERT_GE(n, 0);
+      EXPECT_NE(n, static_cast<int>(t));
+      EXPECT_TRUE(hasEdge(n, mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]));
+    }
+  }
+  // The wall alone is open at both ends; a third triangle on an edge makes it non-manifold.
+  std::vector<Triangle> wall;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    if (mesh.faceIds[t] == 1)
+    {
+      wall.push_back(mesh.triangles[t]);
+    }
+  }
+  // (an edge between two wall triangles)
+  const auto before = triangleNeighbours(wall, mesh.points.size());
+  const Triangle inner = wall[before[0][0] >= 0 ? 0 : 1];
+  const std::int64_t a = inner[0], b = inner[1];
+  ASSERT_GE(before[before[0][0] >= 0 ? 0 : 1][0], 0);
+  wall.push_back({ a, b, static_cast<std::int64_t>(mesh.points.size()) });
+  int open = 0, nonManifold = 0;
+  const auto wallAcross = triangleNeighbours(wall, mesh.points.size() + 1);
+  for (size_t t = 0; t < wall.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t c = wall[t][k], d = wall[t][(k + 1) % 3];
+      ((c == a && d == b) || (c == b && d == a) ? nonManifold : open) += wallAcross[t][k] < 0;
+    }
+  }
+  EXPECT_EQ(nonManifold, 3); // all three sides of the edge
+  EXPECT_EQ(open, 2 * p.resolution + 2); // the two end rings and the new triangle's other edges
+}
+
 TEST(SurfaceBinding, TubeVerticesBindAtTheirRadius)
 {
   VesselParameters p;
