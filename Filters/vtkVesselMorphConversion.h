@@ -16,6 +16,7 @@
 #include "vtkType.h"
 
 #include <memory>
+#include <vector>
 
 class vtkDataSet;
 class vtkPointSet;
@@ -31,13 +32,13 @@ void useVtkSMPTools();
 std::vector<Vec3> toVectors(vtkDataArray* array);
 
 /**
- * Writes value(i) into tuple i of a 3-component array, for every tuple, in parallel (directly
- * into double and float arrays).
+ * Writes value(i) into tuple i of a 3-component array, for every tuple (or each i of `only`), in
+ * parallel (directly into double and float arrays).
  */
 template <class Value>
-void fillVectors(vtkDataArray* array, Value&& value)
+void fillVectors(vtkDataArray* array, Value&& value, const std::vector<int>* only = nullptr)
 {
-  const vtkIdType n = array->GetNumberOfTuples();
+  const vtkIdType n = only ? static_cast<vtkIdType>(only->size()) : array->GetNumberOfTuples();
   if (n == 0)
   {
     return;
@@ -47,23 +48,18 @@ void fillVectors(vtkDataArray* array, Value&& value)
   double* doubleTuples = doubles ? doubles->GetPointer(0) : nullptr;
   float* floatTuples = floats ? floats->GetPointer(0) : nullptr;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    if (doubleTuples)
+    for (vtkIdType k = begin; k < end; ++k)
     {
-      for (vtkIdType i = begin; i < end; ++i)
+      const vtkIdType i = only ? (*only)[k] : k;
+      if (doubleTuples)
       {
         Eigen::Map<Vec3>(doubleTuples + 3 * i) = value(i);
       }
-    }
-    else if (floatTuples)
-    {
-      for (vtkIdType i = begin; i < end; ++i)
+      else if (floatTuples)
       {
         Eigen::Map<Eigen::Vector3f>(floatTuples + 3 * i) = value(i).template cast<float>();
       }
-    }
-    else
-    {
-      for (vtkIdType i = begin; i < end; ++i)
+      else
       {
         const Vec3 v = value(i);
         array->SetTuple(i, v.data());

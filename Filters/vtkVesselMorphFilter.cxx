@@ -48,9 +48,13 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, vtkIdType n, V
   return array;
 }
 
-/** Replaces point and cell normal arrays, when the input has them, by ones of the new shape. */
+/**
+ * Replaces point and cell normal arrays, when the input has them, by ones of the new shape;
+ * `moved` lists the triangles that moved, `restCellNormals` keeps those of the rest shape.
+ */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  vesselmorph::ArrayView<Eigen::Vector3d> points, const vesselmorph::Pieces& pieces)
+  vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<int>& moved, const vesselmorph::Pieces& pieces,
+  vtkSmartPointer<vtkDataArray>& restCellNormals)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
   if (!pointNormals)
@@ -80,11 +84,28 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
     vtkSmartPointer<vtkDataArray> array;
     if (static_cast<vtkIdType>(mesh.triangles.size()) == cells)
     {
-      // Only triangles: cell c is triangle c.
-      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) {
-        const auto& tri = mesh.triangles[c];
-        return Eigen::Vector3d((points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]).normalized());
-      });
+      // Only triangles: cell c is triangle c. Those that did not move keep their rest normal.
+      auto normalsAt = [&mesh](vesselmorph::ArrayView<Eigen::Vector3d> at) {
+        return [&mesh, at](vtkIdType c) {
+          const auto& tri = mesh.triangles[c];
+          return Eigen::Vector3d((at[tri[1]] - at[tri[0]]).cross(at[tri[2]] - at[tri[0]]).normalized());
+        };
+      };
+      if (moved.size() == mesh.triangles.size())
+      {
+        array = vectorArrayLike(cellNormals, cells, normalsAt(points));
+      }
+      else
+      {
+        if (!restCellNormals || restCellNormals->GetDataType() != cellNormals->GetDataType() ||
+          restCellNormals->GetNumberOfTuples() != cells)
+        {
+          restCellNormals = vectorArrayLike(cellNormals, cells, normalsAt(mesh.points));
+        }
+        array = vtkSmartPointer<vtkDataArray>::Take(restCellNormals->NewInstance());
+        array->DeepCopy(restCellNormals);
+        vesselmorph::fillVectors(array, normalsAt(points), &moved);
+      }
     }
     else
     {
@@ -435,7 +456,8 @@ int vtkVesselMorphFilter::RequestData(
     {
       return 1;
     }
-    if (const int folded = vesselmorph::invertedTriangles(model.Mesh, points))
+    const std::vector<int> moved = vesselmorph::movedTriangles(model.Mesh, points);
+    if (const int folded = vesselmorph::invertedTriangles(model.Mesh, points, moved))
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
                       << this->FoldingAdvice() << ".");
@@ -465,7 +487,7 @@ int vtkVesselMorphFilter::RequestData(
       vesselmorph::copyVectors(points, moved->GetData());
       output->SetPoints(moved);
     }
-    recomputeNormals(output, model.Mesh, points, *model.Pieces);
+    recomputeNormals(output, model.Mesh, points, moved, *model.Pieces, this->Model->RestCellNormals);
 
     centerlinesOutput->ShallowCopy(tree);
     const auto& where = model.Tree.inputLocations();

@@ -10,6 +10,8 @@
 #include "SurfaceQuality.h"
 #include "VesselTree.h"
 
+#include "vtkDataArray.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <memory>
@@ -34,6 +36,8 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
+  /** The rest surface's cell normals, as the output's array, once an update has kept some. */
+  vtkSmartPointer<vtkDataArray> RestCellNormals;
   /** The last update's morphed points, whose memory (already resident) the next one reuses. */
   std::vector<vesselmorph::Vec3> PointStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */

@@ -269,19 +269,48 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   return points;
 }
 
-int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
+std::vector<int> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 {
-  std::atomic<int> count{ 0 };
+  std::vector<char> moved(mesh.points.size());
+  parallelFor(moved.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+    {
+      moved[i] = after[i] != mesh.points[i];
+    }
+  });
+  // Each range's triangles, then all in order.
+  std::vector<std::pair<size_t, std::vector<int>>> ranges;
+  std::mutex merging;
   parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
-    int inverted = 0;
+    std::vector<int> found;
     for (size_t t = begin; t < end; ++t)
     {
       const auto& tri = mesh.triangles[t];
-      if (after[tri[0]] == mesh.points[tri[0]] && after[tri[1]] == mesh.points[tri[1]] &&
-        after[tri[2]] == mesh.points[tri[2]])
+      if (moved[tri[0]] | moved[tri[1]] | moved[tri[2]])
       {
-        continue; // (a degenerate triangle that stays is not one that turned)
+        found.push_back(static_cast<int>(t));
       }
+    }
+    const std::lock_guard<std::mutex> lock(merging);
+    ranges.emplace_back(begin, std::move(found));
+  });
+  std::sort(ranges.begin(), ranges.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<int> triangles;
+  for (const auto& range : ranges)
+  {
+    triangles.insert(triangles.end(), range.second.begin(), range.second.end());
+  }
+  return triangles;
+}
+
+int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<int>& moved)
+{
+  std::atomic<int> count{ 0 };
+  parallelFor(moved.size(), [&](size_t begin, size_t end) {
+    int inverted = 0;
+    for (size_t k = begin; k < end; ++k)
+    {
+      const auto& tri = mesh.triangles[moved[k]];
       const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
       const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
       inverted += n0.dot(n1) <= 0.0;

@@ -99,8 +99,11 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
 std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
 
-/** Triangles whose normal turns by more than 90 degrees from `before` to `after`. */
-int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
+/** The triangles with a vertex at a new place in `after`, ascending. */
+std::vector<int> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
+
+/** Of the triangles `moved` (from movedTriangles), those whose normal turns by more than 90 degrees. */
+int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<int>& moved);
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,

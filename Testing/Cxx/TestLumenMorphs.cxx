@@ -108,7 +108,21 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     // The section between two rings meets vertices scaled slightly less: second order in the spacing.
     EXPECT_NEAR(changes[0].areaScale, 1.0 - p / 100.0, 5e-3 * (1.0 - p / 100.0));
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
-    EXPECT_EQ(invertedTriangles(t.mesh, after), 0);
+    const auto moved = movedTriangles(t.mesh, after);
+    EXPECT_EQ(invertedTriangles(t.mesh, after, moved), 0);
+    std::vector<int> expected; // every triangle with a vertex of the narrowed part
+    for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
+    {
+      const auto& tri = t.mesh.triangles[k];
+      if (after[tri[0]] != t.mesh.points[tri[0]] || after[tri[1]] != t.mesh.points[tri[1]] ||
+        after[tri[2]] != t.mesh.points[tri[2]])
+      {
+        expected.push_back(static_cast<int>(k));
+      }
+    }
+    EXPECT_EQ(moved, expected);
+    EXPECT_GT(moved.size(), t.mesh.triangles.size() / 3); // 12 of the 20 units of length
+    EXPECT_LT(moved.size(), 2 * t.mesh.triangles.size() / 3);
     for (size_t i = 0; i < after.size(); ++i)
     {
       if (std::abs(t.mesh.points[i].z() - 10.0) >= 6.0)
@@ -139,7 +153,7 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
     }
   }
   EXPECT_NEAR(largest, 0.7, 1e-12);
-  EXPECT_EQ(invertedTriangles(t.mesh, after), 0);
+  EXPECT_EQ(invertedTriangles(t.mesh, after, movedTriangles(t.mesh, after)), 0);
   // The central section grows by about ((r + H) / r)^2 (normals are smoothed, so a little less).
   const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(a.center) }).changes(after);
   EXPECT_NEAR(changes[0].areaScale, std::pow(1.7, 2), 0.05 * std::pow(1.7, 2));
