@@ -481,11 +481,11 @@ int vtkVesselMorphFilter::RequestData(
     output->ShallowCopy(surface);
     if (surface->GetPoints()) // (an empty piece may have none)
     {
-      vtkNew<vtkPoints> moved;
-      moved->SetDataType(surface->GetPoints()->GetDataType());
-      moved->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-      vesselmorph::copyVectors(points, moved->GetData());
-      output->SetPoints(moved);
+      vtkNew<vtkPoints> morphed;
+      morphed->SetDataType(surface->GetPoints()->GetDataType());
+      morphed->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+      vesselmorph::copyVectors(points, morphed->GetData());
+      output->SetPoints(morphed);
     }
     recomputeNormals(output, model.Mesh, points, moved, *model.Pieces, this->Model->RestCellNormals);
 

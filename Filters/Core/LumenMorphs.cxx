@@ -508,6 +508,108 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
 }
 
 /**
+ * The section of a loop cut earlier (`loop`, in its order round): the triangles whose vertices
+ * all kept their side of the plane are cut as before, in the same order; where some crossed,
+ * the moved cut is walked across the triangles' edges, each `accept`ed, until it is back on the
+ * loop, going on round from there (`detours` counts these walks). False when the walk does not
+ * come back within `Detour` triangles, or comes back against the loop's direction.
+ */
+template <class Accept>
+bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
+  const std::vector<CutTriangle>& loop, const Plane& plane, Accept&& accept, PlaneSection& section, size_t& detours)
+{
+  constexpr size_t Detour = 64;
+  const size_t n = loop.size();
+  std::vector<double> distances(3 * n);
+  std::vector<char> kept(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    kept[i] = plane.sides(points, triangles[loop[i].triangle], &distances[3 * i]) == loop[i].sides;
+  }
+  const size_t start = std::find(kept.begin(), kept.end(), 1) - kept.begin();
+  if (start == n)
+  {
+    return false;
+  }
+  section = PlaneSection();
+  int crossed[2];
+  // Edge k of triangle t crossed (its ends on either side), by the sides recorded for it.
+  auto crosses = [](unsigned sides, int k) { return ((sides >> k) & 1u) != ((sides >> ((k + 1) % 3)) & 1u); };
+  for (size_t done = 0, i = start; done < n; i = start + done < n ? start + done : start + done - n)
+  {
+    if (kept[i])
+    {
+      addCut(section, points, triangles[loop[i].triangle], &distances[3 * i], plane, crossed);
+      ++done;
+      continue;
+    }
+    // Position i moved off: leave the last kept triangle by its edge toward it, then walk.
+    const size_t previous = i == 0 ? n - 1 : i - 1;
+    int t = loop[previous].triangle, exit = -1;
+    for (int k = 0; k < 3 && exit < 0; ++k)
+    {
+      exit = crosses(loop[previous].sides, k) && index.across(t, k) == loop[i].triangle ? k : -1;
+    }
+    if (exit < 0)
+    {
+      return false;
+    }
+    size_t back = n; // the loop position the walk comes back to
+    for (size_t steps = 0; steps < Detour && back == n; ++steps)
+    {
+      const std::int64_t a = triangles[t][exit], b = triangles[t][(exit + 1) % 3];
+      const int next = index.across(t, exit);
+      if (next < 0)
+      {
+        return false;
+      }
+      // Back on the loop ahead (up to the start, which closes it), at a triangle kept?
+      for (size_t ahead = 1, j = i + 1 == n ? 0 : i + 1; ahead < Detour && ahead <= n - done;
+           ++ahead, j = j + 1 == n ? 0 : j + 1)
+      {
+        if (loop[j].triangle == next && kept[j])
+        {
+          back = j;
+          break;
+        }
+      }
+      if (back != n)
+      {
+        // It must come in by the edge from its predecessor, not the one it leaves by at rest.
+        const auto& tri = triangles[next];
+        for (int k = 0; k < 3; ++k)
+        {
+          const bool entry = (tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a);
+          if (entry && n > 2 && index.across(next, k) == loop[(back + 1) % n].triangle)
+          {
+            return false;
+          }
+        }
+        break;
+      }
+      if (!accept(next))
+      {
+        return false;
+      }
+      double d[3];
+      plane.sides(points, triangles[next], d);
+      addCut(section, points, triangles[next], d, plane, crossed); // (entered across a crossed edge: it is cut)
+      const auto& tri = triangles[next];
+      const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
+      exit = (c == a && e == b) || (c == b && e == a) ? crossed[1] : crossed[0];
+      t = next;
+    }
+    if (back == n)
+    {
+      return false;
+    }
+    done += back > i ? back - i : back + n - i; // the loop positions passed by
+    ++detours;
+  }
+  return true;
+}
+
+/**
  * The section walked from the triangles of an earlier cut that the plane still cuts: each piece
  * of the cut through them, both ways until it closes or `accept` refuses; a piece that closes
  * from the first of them is the section (as a loop at rest was). False when the plane cuts none.
@@ -519,25 +621,27 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
 {
   section = PlaneSection();
   walked.clear();
-  std::vector<char> done(earlier.size(), 0); // on a piece walked already
-  for (size_t i = 0; i < earlier.size(); ++i)
+  std::vector<int> seeds(earlier.size());
+  std::transform(earlier.begin(), earlier.end(), seeds.begin(), [](const CutTriangle& c) { return c.triangle; });
+  std::sort(seeds.begin(), seeds.end());
+  std::vector<char> done(seeds.size(), 0); // on a piece walked already
+  for (size_t i = 0; i < seeds.size(); ++i)
   {
-    if (done[i] || !plane.cuts(points, triangles[earlier[i].triangle]))
+    if (done[i] || !plane.cuts(points, triangles[seeds[i]]))
     {
       continue;
     }
     const size_t from = walked.size();
-    if (walkCut(index, points, triangles, earlier[i].triangle, plane, accept, section, walked) && from == 0)
+    if (walkCut(index, points, triangles, seeds[i], plane, accept, section, walked) && from == 0)
     {
       break;
     }
     for (size_t j = from; j < walked.size(); ++j)
     {
-      const auto found = std::lower_bound(earlier.begin(), earlier.end(), walked[j].triangle,
-        [](const CutTriangle& a, int t) { return a.triangle < t; });
-      if (found != earlier.end() && found->triangle == walked[j].triangle)
+      const auto found = std::lower_bound(seeds.begin(), seeds.end(), walked[j].triangle);
+      if (found != seeds.end() && *found == walked[j].triangle)
       {
-        done[found - earlier.begin()] = 1;
+        done[found - seeds.begin()] = 1;
       }
     }
   }
@@ -575,7 +679,7 @@ bool walkedSection(const VesselTree& tree, const SectionIndex& index, ArrayView<
  * The section at a tree place: its walked loop when `whole` (the surface is not split into
  * pieces, whose loops would end at the piece's border) and it closes around the place, else from
  * every triangle spanning it. `place` receives the plane, the margin of those triangles and the
- * triangles cut, by index.
+ * triangles cut (in the loop's order).
  */
 PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayView<Vec3> points,
   ArrayView<Triangle> triangles, int branch, double s, bool whole, SectionPlace& place)
@@ -586,7 +690,8 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
   const Plane plane(place.center, place.normal);
   PlaneSection section;
   place.margin = WideSectionMargin * r;
-  if (!(whole && walkedSection(tree, index, points, triangles, branch, s, plane, section, place.cut)))
+  place.loop = whole && walkedSection(tree, index, points, triangles, branch, s, plane, section, place.cut);
+  if (!place.loop)
   {
     std::vector<int> spanning;
     auto cutSpanning = [&](double margin) {
@@ -603,8 +708,6 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
       cutSpanning(WideSectionMargin);
     }
   }
-  std::sort(place.cut.begin(), place.cut.end(),
-    [](const CutTriangle& a, const CutTriangle& b) { return a.triangle < b.triangle; });
   return section;
 }
 }
@@ -780,7 +883,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   const size_t budget = 4 * Mesh.triangles.size();
-  SameCut = 0, Walked = 0, Spanning = 0;
+  Followed = 0, Detours = 0, Walked = 0, Spanning = 0;
   parallelFor(Where.size(), [&](size_t first, size_t last) {
     std::vector<CutTriangle> walked;
     std::vector<int> spanning;
@@ -815,9 +918,12 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       // place): every triangle spanning the place.
       PlaneSection now;
       auto inSpan = [&](int t) { return Index.spans(t, loc.branch, loc.s, WideSectionMargin * r); };
-      if (sameCut(after, Mesh.triangles, place.cut, plane, now))
+      size_t detours = 0;
+      if (place.loop ? followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours)
+                     : sameCut(after, Mesh.triangles, place.cut, plane, now))
       {
-        ++SameCut;
+        ++Followed;
+        Detours += detours;
       }
       else if (whole &&
         (walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, walked) ||

@@ -204,7 +204,8 @@ struct SectionPlace
   Vec3 center = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();
   double margin = 0.0;          // of the triangles spanning the place, when the loop walked did not close
-  std::vector<CutTriangle> cut; // by index (kept by a SectionMonitor within its budget)
+  bool loop = false;            // the rest section is a loop walked round, `cut` in its order
+  std::vector<CutTriangle> cut; // (kept by a SectionMonitor within its budget)
 };
 
 /**
@@ -232,11 +233,12 @@ public:
   /** @brief How the last `changes` found the moved sections it measured. */
   struct Counts
   {
-    size_t sameCut = 0;  // the rest cut's triangles, no vertex of them across the plane
+    size_t followed = 0; // the rest cut followed round (walked only where vertices crossed the plane)
+    size_t detours = 0;  // those walks off the rest cut and back, in all
     size_t walked = 0;   // walked from the rest cut's triangles still cut
     size_t spanning = 0; // from every triangle spanning the place
   };
-  Counts lastCounts() const { return { SameCut, Walked, Spanning }; }
+  Counts lastCounts() const { return { Followed, Detours, Walked, Spanning }; }
 
 private:
   const VesselTree& Tree;
@@ -248,7 +250,7 @@ private:
   std::vector<SectionPlace> Places; // each place's plane and the triangles its sections are cut from
   std::vector<char> Measured;
   std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
-  std::atomic<size_t> SameCut{ 0 }, Walked{ 0 }, Spanning{ 0 };
+  std::atomic<size_t> Followed{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 };
 };
 }
 

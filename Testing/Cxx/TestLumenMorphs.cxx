@@ -195,9 +195,9 @@ struct SplitPieces : Pieces
 TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
 {
   // Along a bent tube, an aneurysm (walls moved along the vessel too), a stenosis and the wall
-  // shifted along the vessel by a third of a ring spacing (so that vertices cross every plane):
-  // the sections walked over the wall, from the rest cut's triangles, are those cut from every
-  // triangle spanning the place (what a piece of a split surface takes).
+  // shifted along the vessel (so that vertices cross the planes): the sections followed and
+  // walked over the wall from the rest cut's triangles are those cut from every triangle
+  // spanning the place (what a piece of a split surface takes).
   auto t = tube(VesselShape::Curved);
   std::vector<TreeLocation> where;
   for (double s = 0.5; s < 20.0; s += 0.25)
@@ -212,19 +212,23 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
   st.center = { 0, 13.0 };
   st.areaReduction = 70.0;
   st.width = 1.0;
-  std::vector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end());
-  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0; // about the triangles' length along the tube
+  // Shifted along: by a third of the ring spacing, all round or waving (three times round).
+  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0;
+  std::vector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end()), waved = shifted;
   for (size_t i = 0; i < shifted.size(); ++i)
   {
     const auto& v = t.binding.vertices()[i];
     if (v.cap < 0)
     {
+      const double angle = 2.0 * 3.14159265358979 * static_cast<double>(i % 48) / 48.0; // (rings of 48)
       shifted[i] += (ringSpacing / 3.0) * t.tree.tangent(v.branch, v.s);
+      waved[i] += (ringSpacing / 3.0) * std::sin(3.0 * angle) * t.tree.tangent(v.branch, v.s);
     }
   }
   const std::vector<Vec3> aneurysm = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
   const std::vector<Vec3> stenosis = applyStenosis(t.tree, t.binding, t.mesh, st);
-  for (const std::vector<Vec3>* after : { &aneurysm, &stenosis, static_cast<const std::vector<Vec3>*>(&shifted) })
+  for (const std::vector<Vec3>* after :
+    { &aneurysm, &stenosis, static_cast<const std::vector<Vec3>*>(&shifted), static_cast<const std::vector<Vec3>*>(&waved) })
   {
     SectionMonitor whole(t.tree, t.binding, t.mesh, where);
     const auto walked = whole.changes(*after);
@@ -244,7 +248,13 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
     {
       // Planes less than a third of a ring spacing ahead of a ring have vertices moved across.
       EXPECT_GT(counts.walked, where.size() / 4);
-      EXPECT_EQ(counts.walked + counts.sameCut, where.size());
+      EXPECT_EQ(counts.walked + counts.followed, where.size());
+    }
+    else if (after == &waved)
+    {
+      // Every plane has some vertices moved across: the rest cut is followed round with detours.
+      EXPECT_EQ(counts.followed, where.size());
+      EXPECT_GT(counts.detours, where.size());
     }
     else
     {
