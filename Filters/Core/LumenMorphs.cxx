@@ -712,9 +712,24 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
 }
 }
 
+namespace
+{
+const SurfaceMesh& checkSectionLimits(const SurfaceMesh& mesh)
+{
+  if (mesh.points.size() >= (size_t(1) << 32) || mesh.triangles.size() >= (size_t(1) << 32) / 3)
+  {
+    std::ostringstream msg;
+    msg << "the surface has too many points or triangles to measure its sections (" << mesh.points.size()
+        << " points, " << mesh.triangles.size() << " triangles; fewer than 2^32 and 2^32 / 3)";
+    throw InputError(msg.str());
+  }
+  return mesh;
+}
+}
+
 SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh)
   : Binding(binding)
-  , Mesh(mesh)
+  , Mesh(checkSectionLimits(mesh))
   , Branches(tree.branches().size())
   , Neighbours(triangleNeighbours(mesh.triangles, mesh.points.size()))
 {

@@ -47,7 +47,13 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles)
 std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices)
 {
   std::vector<std::array<int, 3>> across(triangles.size(), { -1, -1, -1 });
-  // Half-edges (3 t + k) grouped by their smaller vertex: the two sides of an edge meet there.
+  // Half-edges grouped by their smaller vertex, each with its larger one: the two sides of an
+  // edge meet in the group.
+  struct HalfEdge
+  {
+    std::uint32_t larger;
+    std::uint32_t id; // 3 t + k
+  };
   std::vector<std::uint32_t> start(vertices + 1, 0);
   for (const auto& tri : triangles)
   {
@@ -60,18 +66,18 @@ std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles
   {
     start[v + 1] += start[v];
   }
-  std::vector<std::uint32_t> halfEdges(start.back()), next(start.begin(), start.end() - 1);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
+  std::vector<HalfEdge> halfEdges(start.back());
   {
-    for (int k = 0; k < 3; ++k)
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
     {
-      halfEdges[next[std::min(triangles[t][k], triangles[t][(k + 1) % 3])]++] = static_cast<std::uint32_t>(3 * t + k);
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::int64_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        halfEdges[next[std::min(a, b)]++] = { static_cast<std::uint32_t>(std::max(a, b)), static_cast<std::uint32_t>(3 * t + k) };
+      }
     }
   }
-  auto otherEnd = [&](std::uint32_t h) {
-    const auto& tri = triangles[h / 3];
-    return std::max(tri[h % 3], tri[(h % 3 + 1) % 3]);
-  };
   for (std::size_t v = 0; v < vertices; ++v)
   {
     for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
@@ -81,15 +87,15 @@ std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles
       std::uint32_t twin = 0;
       for (std::uint32_t j = start[v]; j < start[v + 1]; ++j)
       {
-        if (j != i && otherEnd(halfEdges[j]) == otherEnd(halfEdges[i]))
+        if (j != i && halfEdges[j].larger == halfEdges[i].larger)
         {
           ++uses;
-          twin = halfEdges[j];
+          twin = halfEdges[j].id;
         }
       }
       if (uses == 2)
       {
-        across[halfEdges[i] / 3][halfEdges[i] % 3] = static_cast<int>(twin / 3);
+        across[halfEdges[i].id / 3][halfEdges[i].id % 3] = static_cast<int>(twin / 3);
       }
     }
   }

@@ -25,7 +25,8 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles);
 
 /**
  * For each triangle, the triangle across each of its edges (tri[k], tri[k + 1]); -1 at boundary
- * and non-manifold edges. Linear time (a counting sort of the edges by their smaller vertex).
+ * and non-manifold edges. Linear time (a counting sort of the edges by their smaller vertex);
+ * for fewer than 2^32 vertices and 2^32 / 3 triangles.
  */
 std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices);
 
