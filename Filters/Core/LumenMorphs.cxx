@@ -652,11 +652,11 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
  * The section loop around a tree place, walked from the first cut triangle of the branch whose
  * span begins nearest the place (within the seed margins in turn) over the triangles spanning
  * the place within the wide margin; `loop` receives its triangles. False when there is none, or
- * its cut does not close around the place.
+ * its cut does not close around the place (`seeded`, when given, tells which).
  */
 bool walkedSection(const VesselTree& tree, const SectionIndex& index, ArrayView<Vec3> points,
   ArrayView<Triangle> triangles, int branch, double s, const Plane& plane, PlaneSection& section,
-  std::vector<CutTriangle>& loop)
+  std::vector<CutTriangle>& loop, bool* seeded = nullptr)
 {
   const double r = tree.radius(branch, s);
   auto inSpan = [&](int t) { return index.spans(t, branch, s, WideSectionMargin * r); };
@@ -666,6 +666,10 @@ bool walkedSection(const VesselTree& tree, const SectionIndex& index, ArrayView<
       branch, s, margin * r, [&](int t) { return plane.cuts(points, triangles[t]) && inSpan(t); });
     if (seed >= 0)
     {
+      if (seeded)
+      {
+        *seeded = true;
+      }
       section = PlaneSection();
       loop.clear();
       return walkCut(index, points, triangles, seed, plane, inSpan, section, loop) && section.closed() &&
@@ -690,7 +694,8 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
   const Plane plane(place.center, place.normal);
   PlaneSection section;
   place.margin = WideSectionMargin * r;
-  place.loop = whole && walkedSection(tree, index, points, triangles, branch, s, plane, section, place.cut);
+  bool seeded = false;
+  place.loop = whole && walkedSection(tree, index, points, triangles, branch, s, plane, section, place.cut, &seeded);
   if (!place.loop)
   {
     std::vector<int> spanning;
@@ -701,7 +706,8 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
       section = planeSection(points, triangles, spanning, plane, &place.cut);
       return section.closed();
     };
-    const bool narrowCloses = whole &&
+    // (a loop walked that left the branch or the span would leave a narrower span too)
+    const bool narrowCloses = whole && !seeded &&
       std::any_of(std::begin(NarrowSectionMargins), std::end(NarrowSectionMargins), cutSpanning);
     if (!narrowCloses)
     {

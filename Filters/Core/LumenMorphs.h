@@ -120,7 +120,10 @@ public:
   void triangles(int branch, double s, double margin, std::vector<int>& out) const;
   /** Whether triangle t is a wall triangle of `branch` whose span reaches within `margin` of s. */
   bool spans(int t, int branch, double s, double margin) const;
-  /** The first triangle of `branch` whose span begins within `margin` of s that `accept`s, or -1. */
+  /**
+   * A triangle of `branch` whose span begins within `margin` of s that `accept`s, or -1: those
+   * beginning nearest s first (bucket by bucket, down from s, then up).
+   */
   template <class Accept>
   int findTriangle(int branch, double s, double margin, Accept&& accept) const;
   /** The triangle across edge (tri[k], tri[k + 1]) of triangle t; -1 at boundary and non-manifold edges. */
@@ -148,12 +151,29 @@ template <class Accept>
 int SectionIndex::findTriangle(int b, double s, double margin, Accept&& accept) const
 {
   const auto& branch = Branches[b];
-  const size_t first = branch.bucketStart[bucket(b, s - margin)], last = branch.bucketStart[bucket(b, s + margin) + 1];
-  for (size_t k = first; k < last; ++k)
-  {
-    if (accept(branch.triangles[k]))
+  const size_t at = bucket(b, s), lowest = bucket(b, s - margin), highest = bucket(b, s + margin);
+  auto search = [&](size_t k) {
+    for (size_t i = branch.bucketStart[k]; i < branch.bucketStart[k + 1]; ++i)
     {
-      return branch.triangles[k];
+      if (accept(branch.triangles[i]))
+      {
+        return branch.triangles[i];
+      }
+    }
+    return -1;
+  };
+  for (size_t k = at + 1; k-- > lowest;)
+  {
+    if (const int t = search(k); t >= 0)
+    {
+      return t;
+    }
+  }
+  for (size_t k = at + 1; k <= highest; ++k)
+  {
+    if (const int t = search(k); t >= 0)
+    {
+      return t;
     }
   }
   return -1;
