@@ -32,13 +32,13 @@ void useVtkSMPTools();
 std::vector<Vec3> toVectors(vtkDataArray* array);
 
 /**
- * Writes value(i) into tuple i of a 3-component array, for every tuple (or each i of `only`), in
- * parallel (directly into double and float arrays).
+ * Writes value(i) into tuple i of a 3-component array, for every tuple (or those with `only`[i]
+ * set), in parallel (directly into double and float arrays).
  */
 template <class Value>
-void fillVectors(vtkDataArray* array, Value&& value, const std::vector<int>* only = nullptr)
+void fillVectors(vtkDataArray* array, Value&& value, const std::vector<char>* only = nullptr)
 {
-  const vtkIdType n = only ? static_cast<vtkIdType>(only->size()) : array->GetNumberOfTuples();
+  const vtkIdType n = array->GetNumberOfTuples();
   if (n == 0)
   {
     return;
@@ -48,9 +48,12 @@ void fillVectors(vtkDataArray* array, Value&& value, const std::vector<int>* onl
   double* doubleTuples = doubles ? doubles->GetPointer(0) : nullptr;
   float* floatTuples = floats ? floats->GetPointer(0) : nullptr;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType k = begin; k < end; ++k)
+    for (vtkIdType i = begin; i < end; ++i)
     {
-      const vtkIdType i = only ? (*only)[k] : k;
+      if (only && !(*only)[i])
+      {
+        continue;
+      }
       if (doubleTuples)
       {
         Eigen::Map<Vec3>(doubleTuples + 3 * i) = value(i);

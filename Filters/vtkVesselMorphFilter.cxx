@@ -1,5 +1,6 @@
 #include "vtkVesselMorphFilter.h"
 
+#include "HugePages.h"
 #include "LumenMorphs.h"
 #include "vtkVesselMorphConversion.h"
 #include "vtkVesselMorphModel.h"
@@ -31,6 +32,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <queue>
 
@@ -44,16 +46,17 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, vtkIdType n, V
   array->SetName(like->GetName());
   array->SetNumberOfComponents(3);
   array->SetNumberOfTuples(n);
+  vesselmorph::adviseHugePages(array->GetVoidPointer(0), static_cast<size_t>(array->GetDataSize()) * array->GetDataTypeSize());
   vesselmorph::fillVectors(array, std::forward<Value>(value));
   return array;
 }
 
 /**
  * Replaces point and cell normal arrays, when the input has them, by ones of the new shape;
- * `moved` lists the triangles that moved, `restCellNormals` keeps those of the rest shape.
+ * `moved` marks the triangles that moved, `restCellNormals` keeps those of the rest shape.
  */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<int>& moved, const vesselmorph::Pieces& pieces,
+  vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<char>& moved, const vesselmorph::Pieces& pieces,
   vtkSmartPointer<vtkDataArray>& restCellNormals)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
@@ -91,7 +94,7 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
           return Eigen::Vector3d((at[tri[1]] - at[tri[0]]).cross(at[tri[2]] - at[tri[0]]).normalized());
         };
       };
-      if (moved.size() == mesh.triangles.size())
+      if (std::find(moved.begin(), moved.end(), 0) == moved.end())
       {
         array = vectorArrayLike(cellNormals, cells, normalsAt(points));
       }
@@ -103,7 +106,19 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
           restCellNormals = vectorArrayLike(cellNormals, cells, normalsAt(mesh.points));
         }
         array = vtkSmartPointer<vtkDataArray>::Take(restCellNormals->NewInstance());
-        array->DeepCopy(restCellNormals);
+        if (restCellNormals->HasStandardMemoryLayout())
+        {
+          array->SetName(restCellNormals->GetName());
+          array->SetNumberOfComponents(3);
+          array->SetNumberOfTuples(cells);
+          const size_t bytes = static_cast<size_t>(3 * cells) * array->GetDataTypeSize();
+          vesselmorph::adviseHugePages(array->GetVoidPointer(0), bytes);
+          std::memcpy(array->GetVoidPointer(0), restCellNormals->GetVoidPointer(0), bytes);
+        }
+        else
+        {
+          array->DeepCopy(restCellNormals);
+        }
         vesselmorph::fillVectors(array, normalsAt(points), &moved);
       }
     }
@@ -456,7 +471,7 @@ int vtkVesselMorphFilter::RequestData(
     {
       return 1;
     }
-    const std::vector<int> moved = vesselmorph::movedTriangles(model.Mesh, points);
+    const std::vector<char> moved = vesselmorph::movedTriangles(model.Mesh, points);
     if (const int folded = vesselmorph::invertedTriangles(model.Mesh, points, moved))
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
@@ -484,6 +499,7 @@ int vtkVesselMorphFilter::RequestData(
       vtkNew<vtkPoints> morphed;
       morphed->SetDataType(surface->GetPoints()->GetDataType());
       morphed->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+      vesselmorph::adviseHugePages(morphed->GetVoidPointer(0), points.size() * 3 * morphed->GetData()->GetDataTypeSize());
       vesselmorph::copyVectors(points, morphed->GetData());
       output->SetPoints(morphed);
     }

@@ -11,6 +11,7 @@ add_library(VesselMorphCore STATIC
   Skinning.cxx
   Tortuosity.cxx
   Parallel.cxx
+  HugePages.cxx
   FaceNames.cxx)
 target_include_directories(VesselMorphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)

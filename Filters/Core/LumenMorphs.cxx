@@ -1,5 +1,6 @@
 #include "LumenMorphs.h"
 
+#include "HugePages.h"
 #include "Parallel.h"
 
 #include <Eigen/Geometry>
@@ -118,6 +119,10 @@ std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& bi
   validate(p);
   const TreeDistance along(tree, p.center);
   std::vector<Vec3> points = std::move(storage);
+  if (points.capacity() < mesh.points.size())
+  {
+    reserveHuge(points, mesh.points.size());
+  }
   points.resize(mesh.points.size()); // every point is written in the parallel loop
   const auto& vertices = binding.vertices();
   parallelFor(points.size(), [&](size_t begin, size_t end) {
@@ -165,7 +170,9 @@ void validate(const AneurysmParameters& p)
 std::vector<Vec3> vertexNormals(
   ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
 {
-  std::vector<Vec3> normals(points.size(), Vec3::Zero());
+  std::vector<Vec3> normals;
+  reserveHuge(normals, points.size());
+  normals.assign(points.size(), Vec3::Zero());
   for (const auto& tri : triangles)
   {
     // The cross product's length is twice the area: an area-weighted sum.
@@ -251,6 +258,10 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
   std::vector<Vec3> points = std::move(storage);
+  if (points.capacity() < mesh.points.size())
+  {
+    reserveHuge(points, mesh.points.size());
+  }
   points.resize(mesh.points.size()); // every point is written in the parallel loop
   const double radius2 = p.radius * p.radius;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
@@ -269,48 +280,42 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   return points;
 }
 
-std::vector<int> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
+std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 {
-  std::vector<char> moved(mesh.points.size());
-  parallelFor(moved.size(), [&](size_t begin, size_t end) {
+  std::vector<char> vertices;
+  reserveHuge(vertices, mesh.points.size());
+  vertices.resize(mesh.points.size());
+  parallelFor(vertices.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
-      moved[i] = after[i] != mesh.points[i];
+      vertices[i] = after[i] != mesh.points[i];
     }
   });
-  // Each range's triangles, then all in order.
-  std::vector<std::pair<size_t, std::vector<int>>> ranges;
-  std::mutex merging;
-  parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
-    std::vector<int> found;
+  std::vector<char> triangles;
+  reserveHuge(triangles, mesh.triangles.size());
+  triangles.resize(mesh.triangles.size());
+  parallelFor(triangles.size(), [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t)
     {
       const auto& tri = mesh.triangles[t];
-      if (moved[tri[0]] | moved[tri[1]] | moved[tri[2]])
-      {
-        found.push_back(static_cast<int>(t));
-      }
+      triangles[t] = vertices[tri[0]] | vertices[tri[1]] | vertices[tri[2]];
     }
-    const std::lock_guard<std::mutex> lock(merging);
-    ranges.emplace_back(begin, std::move(found));
   });
-  std::sort(ranges.begin(), ranges.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<int> triangles;
-  for (const auto& range : ranges)
-  {
-    triangles.insert(triangles.end(), range.second.begin(), range.second.end());
-  }
   return triangles;
 }
 
-int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<int>& moved)
+int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved)
 {
   std::atomic<int> count{ 0 };
-  parallelFor(moved.size(), [&](size_t begin, size_t end) {
+  parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
     int inverted = 0;
-    for (size_t k = begin; k < end; ++k)
+    for (size_t t = begin; t < end; ++t)
     {
-      const auto& tri = mesh.triangles[moved[k]];
+      if (!moved[t])
+      {
+        continue;
+      }
+      const auto& tri = mesh.triangles[t];
       const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
       const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
       inverted += n0.dot(n1) <= 0.0;
@@ -796,6 +801,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     auto& start = Branches[b].bucketStart;
     std::partial_sum(start.begin(), start.end(), start.begin());
     next[b].assign(start.begin(), start.end() - 1);
+    reserveHuge(Branches[b].triangles, start.back());
     Branches[b].triangles.resize(start.back());
   }
   forEachBranch([&](int t, int b, double begin, double) { Branches[b].triangles[next[b][bucket(b, begin)]++] = t; });

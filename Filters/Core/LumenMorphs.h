@@ -99,11 +99,11 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
 std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
 
-/** The triangles with a vertex at a new place in `after`, ascending. */
-std::vector<int> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
+/** Per triangle, 1 when a vertex of it is at a new place in `after`, else 0. */
+std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
 
 /** Of the triangles `moved` (from movedTriangles), those whose normal turns by more than 90 degrees. */
-int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<int>& moved);
+int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved);
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,

@@ -1,5 +1,7 @@
 #include "MeshTopology.h"
 
+#include "HugePages.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -46,7 +48,9 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles)
 
 std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices)
 {
-  std::vector<std::array<int, 3>> across(triangles.size(), { -1, -1, -1 });
+  std::vector<std::array<int, 3>> across;
+  reserveHuge(across, triangles.size());
+  across.assign(triangles.size(), { -1, -1, -1 });
   // Half-edges grouped by their smaller vertex, each with its larger one: the two sides of an
   // edge meet in the group.
   struct HalfEdge
@@ -54,7 +58,9 @@ std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles
     std::uint32_t larger;
     std::uint32_t id; // 3 t + k
   };
-  std::vector<std::uint32_t> start(vertices + 1, 0);
+  std::vector<std::uint32_t> start;
+  reserveHuge(start, vertices + 1);
+  start.assign(vertices + 1, 0);
   for (const auto& tri : triangles)
   {
     for (int k = 0; k < 3; ++k)
@@ -66,9 +72,13 @@ std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles
   {
     start[v + 1] += start[v];
   }
-  std::vector<HalfEdge> halfEdges(start.back());
+  std::vector<HalfEdge> halfEdges;
+  reserveHuge(halfEdges, start.back());
+  halfEdges.resize(start.back());
   {
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t> next;
+    reserveHuge(next, vertices);
+    next.assign(start.begin(), start.end() - 1);
     for (std::size_t t = 0; t < triangles.size(); ++t)
     {
       for (int k = 0; k < 3; ++k)

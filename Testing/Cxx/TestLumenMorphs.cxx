@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace vesselmorph;
@@ -110,19 +111,17 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
     const auto moved = movedTriangles(t.mesh, after);
     EXPECT_EQ(invertedTriangles(t.mesh, after, moved), 0);
-    std::vector<int> expected; // every triangle with a vertex of the narrowed part
+    std::vector<char> expected(t.mesh.triangles.size(), 0); // every triangle with a vertex of the narrowed part
     for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
     {
       const auto& tri = t.mesh.triangles[k];
-      if (after[tri[0]] != t.mesh.points[tri[0]] || after[tri[1]] != t.mesh.points[tri[1]] ||
-        after[tri[2]] != t.mesh.points[tri[2]])
-      {
-        expected.push_back(static_cast<int>(k));
-      }
+      expected[k] = after[tri[0]] != t.mesh.points[tri[0]] || after[tri[1]] != t.mesh.points[tri[1]] ||
+        after[tri[2]] != t.mesh.points[tri[2]];
     }
     EXPECT_EQ(moved, expected);
-    EXPECT_GT(moved.size(), t.mesh.triangles.size() / 3); // 12 of the 20 units of length
-    EXPECT_LT(moved.size(), 2 * t.mesh.triangles.size() / 3);
+    const auto count = std::count(moved.begin(), moved.end(), 1);
+    EXPECT_GT(count, static_cast<long>(t.mesh.triangles.size() / 3)); // 12 of the 20 units of length
+    EXPECT_LT(count, static_cast<long>(2 * t.mesh.triangles.size() / 3));
     for (size_t i = 0; i < after.size(); ++i)
     {
       if (std::abs(t.mesh.points[i].z() - 10.0) >= 6.0)
