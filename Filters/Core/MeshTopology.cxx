@@ -58,9 +58,8 @@ std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles
     std::uint32_t larger;
     std::uint32_t id; // 3 t + k
   };
-  std::vector<std::uint32_t> start;
-  reserveHuge(start, vertices + 1);
-  start.assign(vertices + 1, 0);
+  HugeBuffer<std::uint32_t> start(vertices + 1);
+  std::fill_n(&start[0], vertices + 1, 0u);
   for (const auto& tri : triangles)
   {
     for (int k = 0; k < 3; ++k)
@@ -72,13 +71,10 @@ std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles
   {
     start[v + 1] += start[v];
   }
-  std::vector<HalfEdge> halfEdges;
-  reserveHuge(halfEdges, start.back());
-  halfEdges.resize(start.back());
+  HugeBuffer<HalfEdge> halfEdges(start[vertices]);
   {
-    std::vector<std::uint32_t> next;
-    reserveHuge(next, vertices);
-    next.assign(start.begin(), start.end() - 1);
+    HugeBuffer<std::uint32_t> next(vertices);
+    std::copy_n(&start[0], vertices, &next[0]);
     for (std::size_t t = 0; t < triangles.size(); ++t)
     {
       for (int k = 0; k < 3; ++k)
