@@ -111,9 +111,13 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
           array->SetName(restCellNormals->GetName());
           array->SetNumberOfComponents(3);
           array->SetNumberOfTuples(cells);
-          const size_t bytes = static_cast<size_t>(3 * cells) * array->GetDataTypeSize();
-          vesselmorph::adviseHugePages(array->GetVoidPointer(0), bytes);
-          std::memcpy(array->GetVoidPointer(0), restCellNormals->GetVoidPointer(0), bytes);
+          const size_t tupleBytes = 3 * static_cast<size_t>(array->GetDataTypeSize());
+          auto* to = static_cast<char*>(array->GetVoidPointer(0));
+          const auto* from = static_cast<const char*>(restCellNormals->GetVoidPointer(0));
+          vesselmorph::adviseHugePages(to, cells * tupleBytes);
+          vtkSMPTools::For(0, cells, [&](vtkIdType begin, vtkIdType end) {
+            std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
+          });
         }
         else
         {

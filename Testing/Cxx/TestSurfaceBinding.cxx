@@ -1,11 +1,14 @@
-// Unit tests of the surface binding, cap detection, radius measurement and mesh topology.
+// Unit tests of the surface binding, cap detection, radius measurement, mesh topology and huge-page buffers.
+#include "HugePages.h"
 #include "IdealizedVessel.h"
 #include "MeshTopology.h"
 #include "SurfaceBinding.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 using namespace vesselmorph;
 
@@ -118,6 +121,38 @@ TEST(MeshTopology, TriangleNeighboursShareTheirEdge)
   }
   EXPECT_EQ(nonManifold, 3); // all three sides of the edge
   EXPECT_EQ(open, 2 * p.resolution + 2); // the two end rings and the new triangle's other edges
+}
+
+TEST(HugePages, BuffersStartOnA2MiBBoundaryAndHoldTheirValues)
+{
+  for (const size_t n : { size_t(0), size_t(1), size_t(1000), size_t(3) << 20 })
+  {
+    HugeBuffer<std::uint32_t> buffer(n);
+    EXPECT_EQ(buffer.size(), n);
+    if (n == 0)
+    {
+      continue;
+    }
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&buffer[0]) % (std::uintptr_t(1) << 21), 0u);
+    for (size_t i = 0; i < n; ++i)
+    {
+      buffer[i] = static_cast<std::uint32_t>(3 * i + 1);
+    }
+    std::uint64_t sum = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      sum += buffer[i];
+    }
+    EXPECT_EQ(sum, 3 * (static_cast<std::uint64_t>(n) * (n - 1) / 2) + n);
+  }
+  // Vectors keep their capacity and contents; advice on odd ranges is harmless.
+  std::vector<double> values;
+  reserveHuge(values, 1 << 20);
+  EXPECT_GE(values.capacity(), size_t(1) << 20);
+  values.assign(1 << 20, 2.5);
+  adviseHugePages(values.data() + 1, 100);
+  adviseHugePages(nullptr, 1 << 22);
+  EXPECT_EQ(std::count(values.begin(), values.end(), 2.5), 1 << 20);
 }
 
 TEST(SurfaceBinding, TubeVerticesBindAtTheirRadius)
