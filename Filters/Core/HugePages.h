@@ -49,12 +49,32 @@ private:
   std::size_t Size = 0;
 };
 
-/** Capacity for n elements, advised as above before any is written (for large arrays). */
+/**
+ * Resizes `values` to n elements, all of them `value` (`keep`: only the new ones), memory
+ * allocated for them advised as above before it is written (for large arrays).
+ */
 template <class T>
-void reserveHuge(std::vector<T>& values, std::size_t n)
+void resizeHuge(std::vector<T>& values, std::size_t n, const T& value = T(), bool keep = false)
 {
-  values.reserve(n);
-  adviseHugePages(values.data(), values.capacity() * sizeof(T));
+  if (values.capacity() < n)
+  {
+    std::vector<T> larger;
+    larger.reserve(n);
+    adviseHugePages(larger.data(), n * sizeof(T));
+    if (keep)
+    {
+      larger.assign(values.begin(), values.end());
+    }
+    values.swap(larger);
+  }
+  if (keep)
+  {
+    values.resize(n, value);
+  }
+  else
+  {
+    values.assign(n, value);
+  }
 }
 }
 

@@ -119,11 +119,7 @@ std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& bi
   validate(p);
   const TreeDistance along(tree, p.center);
   std::vector<Vec3> points = std::move(storage);
-  if (points.capacity() < mesh.points.size())
-  {
-    reserveHuge(points, mesh.points.size());
-  }
-  points.resize(mesh.points.size()); // every point is written in the parallel loop
+  resizeHuge(points, mesh.points.size(), Vec3(Vec3::Zero()), true); // every point is written in the parallel loop
   const auto& vertices = binding.vertices();
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -171,8 +167,7 @@ std::vector<Vec3> vertexNormals(
   ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
 {
   std::vector<Vec3> normals;
-  reserveHuge(normals, points.size());
-  normals.assign(points.size(), Vec3::Zero());
+  resizeHuge(normals, points.size(), Vec3(Vec3::Zero()));
   for (const auto& tri : triangles)
   {
     // The cross product's length is twice the area: an area-weighted sum.
@@ -258,11 +253,7 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
   std::vector<Vec3> points = std::move(storage);
-  if (points.capacity() < mesh.points.size())
-  {
-    reserveHuge(points, mesh.points.size());
-  }
-  points.resize(mesh.points.size()); // every point is written in the parallel loop
+  resizeHuge(points, mesh.points.size(), Vec3(Vec3::Zero()), true); // every point is written in the parallel loop
   const double radius2 = p.radius * p.radius;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -283,8 +274,7 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
 std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 {
   std::vector<char> vertices;
-  reserveHuge(vertices, mesh.points.size());
-  vertices.resize(mesh.points.size());
+  resizeHuge(vertices, mesh.points.size());
   parallelFor(vertices.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
@@ -292,8 +282,7 @@ std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
     }
   });
   std::vector<char> triangles;
-  reserveHuge(triangles, mesh.triangles.size());
-  triangles.resize(mesh.triangles.size());
+  resizeHuge(triangles, mesh.triangles.size());
   parallelFor(triangles.size(), [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t)
     {
@@ -801,8 +790,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     auto& start = Branches[b].bucketStart;
     std::partial_sum(start.begin(), start.end(), start.begin());
     next[b].assign(start.begin(), start.end() - 1);
-    reserveHuge(Branches[b].triangles, start.back());
-    Branches[b].triangles.resize(start.back());
+    resizeHuge(Branches[b].triangles, start.back());
   }
   forEachBranch([&](int t, int b, double begin, double) { Branches[b].triangles[next[b][bucket(b, begin)]++] = t; });
 }

@@ -130,7 +130,7 @@ public:
   int across(int t, int k) const { return Neighbours[t][k]; }
 
 private:
-  /** Arc-length span of triangle t on branch b (over its wall vertices bound to b; empty if none). */
+  /** Arc-length span of triangle t on branch b (over its vertices bound to b). */
   void span(int t, int b, double& begin, double& end) const;
   size_t bucket(int b, double s) const;
 
@@ -243,17 +243,18 @@ public:
   /**
    * One change per place; places away from every moved vertex keep 1. Not thread-safe. Each
    * place keeps the triangles its rest section cut, as long as all places together keep at most
-   * four per surface triangle. A moved section is walked from those it still cuts, both ways
-   * along each piece of the cut until the piece closes or leaves the branch or the span; where
-   * the wall moved off every one of them (or they were not kept), it is cut from every triangle
-   * spanning the place.
+   * four per surface triangle. A moved section reuses them: a loop is followed round, walking
+   * only where vertices crossed the plane; another cut is taken again where no vertex crossed,
+   * else walked from the triangles still cut, both ways along each piece until it closes or
+   * leaves the branch or the span. Where the wall moved off all of them it is walked as at rest;
+   * failing that (split surfaces, junctions) it is cut from every triangle spanning the place.
    */
   std::vector<SectionChange> changes(ArrayView<Vec3> after, const Pieces& pieces = Pieces());
 
   /** @brief How the last `changes` found the moved sections it measured. */
   struct Counts
   {
-    size_t followed = 0; // the rest cut followed round (walked only where vertices crossed the plane)
+    size_t followed = 0; // the rest cut's triangles again (a loop followed round; another cut unchanged)
     size_t detours = 0;  // those walks off the rest cut and back, in all
     size_t walked = 0;   // walked from the rest cut's triangles still cut
     size_t spanning = 0; // from every triangle spanning the place

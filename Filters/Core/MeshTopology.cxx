@@ -49,8 +49,7 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles)
 std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices)
 {
   std::vector<std::array<int, 3>> across;
-  reserveHuge(across, triangles.size());
-  across.assign(triangles.size(), { -1, -1, -1 });
+  resizeHuge(across, triangles.size(), { -1, -1, -1 });
   // Half-edges grouped by their smaller vertex, each with its larger one: the two sides of an
   // edge meet in the group.
   struct HalfEdge

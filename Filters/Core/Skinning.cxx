@@ -19,12 +19,9 @@ VertexWeights skinningWeights(const VesselTree& tree,
   const auto& vertices = binding.vertices();
   VertexWeights result;
   result.stride = std::max(1, bonesPerVertex);
-  reserveHuge(result.counts, points.size());
-  reserveHuge(result.bones, points.size() * result.stride);
-  reserveHuge(result.weights, points.size() * result.stride);
-  result.counts.assign(points.size(), 0);
-  result.bones.assign(points.size() * result.stride, 0);
-  result.weights.assign(points.size() * result.stride, 0.0);
+  resizeHuge(result.counts, points.size());
+  resizeHuge(result.bones, points.size() * result.stride);
+  resizeHuge(result.weights, points.size() * result.stride);
   parallelFor(points.size(),
     [&](size_t begin, size_t end)
     {
@@ -108,11 +105,7 @@ std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const Verte
   const std::vector<BoneTransform>& bones, SkinningMethod method, std::vector<Eigen::Vector3d> storage)
 {
   std::vector<Eigen::Vector3d> result = std::move(storage);
-  if (result.capacity() < points.size())
-  {
-    reserveHuge(result, points.size());
-  }
-  result.resize(points.size()); // every point is written below
+  resizeHuge(result, points.size(), Eigen::Vector3d(Eigen::Vector3d::Zero()), true); // every point is written below
   if (method == SkinningMethod::LinearBlend)
   {
     parallelFor(points.size(),

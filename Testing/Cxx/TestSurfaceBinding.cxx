@@ -146,13 +146,16 @@ TEST(HugePages, BuffersStartOnA2MiBBoundaryAndHoldTheirValues)
     EXPECT_EQ(sum, 3 * (static_cast<std::uint64_t>(n) * (n - 1) / 2) + n);
   }
   // Vectors keep their capacity and contents; advice on odd ranges is harmless.
-  std::vector<double> values;
-  reserveHuge(values, 1 << 20);
-  EXPECT_GE(values.capacity(), size_t(1) << 20);
-  values.assign(1 << 20, 2.5);
+  std::vector<double> values{ 1.0, 2.0 };
+  resizeHuge(values, 1 << 20, 2.5, true); // (keeps the first two)
+  EXPECT_EQ(values.size(), size_t(1) << 20);
+  EXPECT_EQ(values[0], 1.0);
+  EXPECT_EQ(values[1], 2.0);
+  EXPECT_EQ(std::count(values.begin(), values.end(), 2.5), (1 << 20) - 2);
+  resizeHuge(values, 10, -1.0);
+  EXPECT_EQ(values, std::vector<double>(10, -1.0));
   adviseHugePages(values.data() + 1, 100);
   adviseHugePages(nullptr, 1 << 22);
-  EXPECT_EQ(std::count(values.begin(), values.end(), 2.5), 1 << 20);
 }
 
 TEST(SurfaceBinding, TubeVerticesBindAtTheirRadius)
