@@ -235,13 +235,19 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   validate(p);
   const auto& vertices = binding.vertices();
   std::vector<double> nearestOfAll{ Infinity };
-  for (size_t i = 0; i < mesh.points.size(); ++i)
-  {
-    if (vertices[i].cap < 0)
+  std::mutex merging;
+  parallelFor(mesh.points.size(), [&](size_t begin, size_t end) {
+    double nearest2 = Infinity;
+    for (size_t i = begin; i < end; ++i)
     {
-      nearestOfAll[0] = std::min(nearestOfAll[0], (mesh.points[i] - p.center).squaredNorm());
+      if (vertices[i].cap < 0)
+      {
+        nearest2 = std::min(nearest2, (mesh.points[i] - p.center).squaredNorm());
+      }
     }
-  }
+    const std::lock_guard<std::mutex> lock(merging);
+    nearestOfAll[0] = std::min(nearestOfAll[0], nearest2);
+  });
   pieces.min(nearestOfAll);
   const double nearest = std::sqrt(nearestOfAll[0]);
   if (!(nearest < p.radius))
@@ -899,21 +905,25 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   const size_t budget = 4 * Mesh.triangles.size();
   Followed = 0, Detours = 0, Walked = 0, Spanning = 0;
-  parallelFor(Where.size(), [&](size_t first, size_t last) {
+  // The places near moved wall, listed first so that the threads share them (they lie together).
+  std::vector<size_t> near;
+  for (size_t k = 0; k < Where.size(); ++k)
+  {
+    const auto& loc = Where[k];
+    const double r = loc.branch < 0 ? 0.0 : Tree.radius(loc.branch, loc.s);
+    if (loc.branch >= 0 && loc.s + 2.0 * r >= movedFirst[loc.branch] && loc.s - 2.0 * r <= movedLast[loc.branch])
+    {
+      near.push_back(k);
+    }
+  }
+  parallelFor(near.size(), [&](size_t first, size_t last) {
     std::vector<CutTriangle> walked;
     std::vector<int> spanning;
-    for (size_t k = first; k < last; ++k)
+    for (size_t n = first; n < last; ++n)
     {
+      const size_t k = near[n];
       const auto& loc = Where[k];
-      if (loc.branch < 0)
-      {
-        continue;
-      }
       const double r = Tree.radius(loc.branch, loc.s);
-      if (loc.s + 2.0 * r < movedFirst[loc.branch] || loc.s - 2.0 * r > movedLast[loc.branch])
-      {
-        continue;
-      }
       SectionPlace& place = Places[k];
       if (!Measured[k])
       {
