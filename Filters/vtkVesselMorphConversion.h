@@ -32,11 +32,11 @@ void useVtkSMPTools();
 std::vector<Vec3> toVectors(vtkDataArray* array);
 
 /**
- * Writes value(i) into tuple i of a 3-component array, for every tuple (or those with `only`[i]
- * set), in parallel (directly into double and float arrays).
+ * Writes value(i) into tuple i of a 3-component array, for every tuple, in parallel (directly
+ * into double and float arrays).
  */
 template <class Value>
-void fillVectors(vtkDataArray* array, Value&& value, const std::vector<char>* only = nullptr)
+void fillVectors(vtkDataArray* array, Value&& value)
 {
   const vtkIdType n = array->GetNumberOfTuples();
   if (n == 0)
@@ -48,21 +48,23 @@ void fillVectors(vtkDataArray* array, Value&& value, const std::vector<char>* on
   double* doubleTuples = doubles ? doubles->GetPointer(0) : nullptr;
   float* floatTuples = floats ? floats->GetPointer(0) : nullptr;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+    if (doubleTuples)
     {
-      if (only && !(*only)[i])
-      {
-        continue;
-      }
-      if (doubleTuples)
+      for (vtkIdType i = begin; i < end; ++i)
       {
         Eigen::Map<Vec3>(doubleTuples + 3 * i) = value(i);
       }
-      else if (floatTuples)
+    }
+    else if (floatTuples)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
       {
         Eigen::Map<Eigen::Vector3f>(floatTuples + 3 * i) = value(i).template cast<float>();
       }
-      else
+    }
+    else
+    {
+      for (vtkIdType i = begin; i < end; ++i)
       {
         const Vec3 v = value(i);
         array->SetTuple(i, v.data());

@@ -32,7 +32,6 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <cstring>
 #include <cmath>
 #include <queue>
 
@@ -57,7 +56,7 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, vtkIdType n, V
  */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<char>& moved, const vesselmorph::Pieces& pieces,
-  vtkSmartPointer<vtkDataArray>& restCellNormals)
+  std::vector<Eigen::Vector3d>& restCellNormals)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
   if (!pointNormals)
@@ -88,43 +87,23 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
     if (static_cast<vtkIdType>(mesh.triangles.size()) == cells)
     {
       // Only triangles: cell c is triangle c. Those that did not move keep their rest normal.
-      auto normalsAt = [&mesh](vesselmorph::ArrayView<Eigen::Vector3d> at) {
-        return [&mesh, at](vtkIdType c) {
-          const auto& tri = mesh.triangles[c];
-          return Eigen::Vector3d((at[tri[1]] - at[tri[0]]).cross(at[tri[2]] - at[tri[0]]).normalized());
-        };
+      auto normalAt = [&mesh](vesselmorph::ArrayView<Eigen::Vector3d> at, vtkIdType c) {
+        const auto& tri = mesh.triangles[c];
+        return Eigen::Vector3d((at[tri[1]] - at[tri[0]]).cross(at[tri[2]] - at[tri[0]]).normalized());
       };
-      if (std::find(moved.begin(), moved.end(), 0) == moved.end())
+      const bool allMoved = std::find(moved.begin(), moved.end(), 0) == moved.end();
+      if (!allMoved && restCellNormals.size() != mesh.triangles.size())
       {
-        array = vectorArrayLike(cellNormals, cells, normalsAt(points));
+        vesselmorph::resizeHuge(restCellNormals, mesh.triangles.size());
+        vtkSMPTools::For(0, cells, [&](vtkIdType begin, vtkIdType end) {
+          for (vtkIdType c = begin; c < end; ++c)
+          {
+            restCellNormals[c] = normalAt(mesh.points, c);
+          }
+        });
       }
-      else
-      {
-        if (!restCellNormals || restCellNormals->GetDataType() != cellNormals->GetDataType() ||
-          restCellNormals->GetNumberOfTuples() != cells)
-        {
-          restCellNormals = vectorArrayLike(cellNormals, cells, normalsAt(mesh.points));
-        }
-        array = vtkSmartPointer<vtkDataArray>::Take(restCellNormals->NewInstance());
-        if (restCellNormals->HasStandardMemoryLayout())
-        {
-          array->SetName(restCellNormals->GetName());
-          array->SetNumberOfComponents(3);
-          array->SetNumberOfTuples(cells);
-          const size_t tupleBytes = 3 * static_cast<size_t>(array->GetDataTypeSize());
-          auto* to = static_cast<char*>(array->GetVoidPointer(0));
-          const auto* from = static_cast<const char*>(restCellNormals->GetVoidPointer(0));
-          vesselmorph::adviseHugePages(to, cells * tupleBytes);
-          vtkSMPTools::For(0, cells, [&](vtkIdType begin, vtkIdType end) {
-            std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
-          });
-        }
-        else
-        {
-          array->DeepCopy(restCellNormals);
-        }
-        vesselmorph::fillVectors(array, normalsAt(points), &moved);
-      }
+      array = vectorArrayLike(cellNormals, cells,
+        [&](vtkIdType c) { return allMoved || moved[c] ? normalAt(points, c) : restCellNormals[c]; });
     }
     else
     {

@@ -10,8 +10,6 @@
 #include "SurfaceQuality.h"
 #include "VesselTree.h"
 
-#include "vtkDataArray.h"
-#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <memory>
@@ -36,8 +34,8 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
-  /** The rest surface's cell normals, as the output's array, once an update has kept some. */
-  vtkSmartPointer<vtkDataArray> RestCellNormals;
+  /** The rest surface's triangle normals, once an update has kept some. */
+  std::vector<vesselmorph::Vec3> RestCellNormals;
   /** The last update's morphed points, whose memory (already resident) the next one reuses. */
   std::vector<vesselmorph::Vec3> PointStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */
