@@ -39,6 +39,48 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A)
   return U * V.transpose();
 }
 
+Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near)
+{
+  // Maximises f(R) = tr(R^T A). With B = R^T A, f(R exp([w]x)) ~ tr B + g.w - w^T H w / 2,
+  // g = 2 axial(skew B), H = tr(B) I - sym(B); the step is w = H^-1 g. A positive definite H
+  // at the converged R marks the maximum over the rotations (every other critical point is a
+  // saddle or a minimum), so the result is the closed form's.
+  Eigen::Quaterniond q(near);
+  Eigen::Matrix3d R = near;
+  for (int k = 0; k < 5; ++k)
+  {
+    const Eigen::Matrix3d B = R.transpose() * A;
+    const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
+    const double t = B.trace();
+    const double h00 = t - B(0, 0), h11 = t - B(1, 1), h22 = t - B(2, 2);
+    const double h01 = -0.5 * (B(0, 1) + B(1, 0)), h02 = -0.5 * (B(0, 2) + B(2, 0)),
+                 h12 = -0.5 * (B(1, 2) + B(2, 1));
+    const double c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22, c02 = h01 * h12 - h02 * h11;
+    const double det = h00 * c00 + h01 * c01 + h02 * c02;
+    if (!(h00 > 0.0 && c00 > 0.0 && det > 0.0)) // Sylvester's criterion (leading minors)
+    {
+      break;
+    }
+    const double c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = h00 * h11 - h01 * h01;
+    const Eigen::Vector3d w = Eigen::Vector3d(c00 * g(0) + c01 * g(1) + c02 * g(2),
+                                c01 * g(0) + c11 * g(1) + c12 * g(2), c02 * g(0) + c12 * g(1) + c22 * g(2)) /
+      det;
+    const double length2 = w.squaredNorm();
+    if (!(length2 < 0.25))
+    {
+      break;
+    }
+    // exp([w]x) to second order, as a unit quaternion: R stays a rotation to rounding.
+    q = (q * Eigen::Quaterniond(1.0, 0.5 * w(0), 0.5 * w(1), 0.5 * w(2))).normalized();
+    R = q.toRotationMatrix();
+    if (length2 < 1e-16) // Newton's error after a step is of order |w|^2
+    {
+      return R;
+    }
+  }
+  return polarRotation(A);
+}
+
 OrientedParticles::OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vector<std::vector<int>> neighbours,
   std::vector<bool> pinned, const ParticleParameters& parameters)
   : Rest(std::move(rest))
@@ -86,7 +128,7 @@ double OrientedParticles::kineticEnergy() const
 }
 
 Eigen::Matrix3d OrientedParticles::matchCluster(int i, const std::vector<Eigen::Vector3d>& current,
-  Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const
+  const Eigen::Matrix3d& near, Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const
 {
   const auto& cluster = Clusters[i];
   centre.setZero();
@@ -104,7 +146,7 @@ Eigen::Matrix3d OrientedParticles::matchCluster(int i, const std::vector<Eigen::
     // Point term plus the particle's own ellipsoid (Mueller & Chentanez 2011, eq. 9).
     A += (current[j] - centre) * (Rest[j] - restCentre).transpose() + SphereTerm * Rotations[j];
   }
-  return polarRotation(A);
+  return polarRotation(A, near);
 }
 
 void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
@@ -122,6 +164,8 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
   auto fixed = [&](size_t i) { return Pinned[i] || static_cast<int>(i) == handle; };
   std::vector<Eigen::Vector3d> shift(n);
   std::vector<int> count(n);
+  // Each cluster's rotation changes little from round to round: the last one starts the next.
+  std::vector<Eigen::Matrix3d> matched = Rotations;
   for (int round = 0; round < Parameters.iterations; ++round)
   {
     std::fill(shift.begin(), shift.end(), Eigen::Vector3d::Zero());
@@ -129,7 +173,8 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
     for (size_t i = 0; i < n; ++i)
     {
       Eigen::Vector3d centre, restCentre;
-      const Eigen::Matrix3d R = matchCluster(static_cast<int>(i), predicted, centre, restCentre);
+      const Eigen::Matrix3d R = matchCluster(static_cast<int>(i), predicted, matched[i], centre, restCentre);
+      matched[i] = R;
       for (int j : Clusters[i])
       {
         const Eigen::Vector3d goal = centre + R * (Rest[j] - restCentre);
@@ -146,11 +191,10 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
       }
     }
   }
-  std::vector<Eigen::Matrix3d> rotations(n);
   for (size_t i = 0; i < n; ++i)
   {
     Eigen::Vector3d centre, restCentre;
-    rotations[i] = matchCluster(static_cast<int>(i), predicted, centre, restCentre);
+    matched[i] = matchCluster(static_cast<int>(i), predicted, matched[i], centre, restCentre);
   }
   for (size_t i = 0; i < n; ++i)
   {
@@ -158,6 +202,6 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
                              : Eigen::Vector3d((1.0 - Parameters.damping) * (predicted[i] - Positions[i]));
     Positions[i] = predicted[i];
   }
-  Rotations = std::move(rotations);
+  Rotations = std::move(matched);
 }
 }

@@ -50,8 +50,9 @@ public:
   double kineticEnergy() const;
 
 private:
-  Eigen::Matrix3d matchCluster(int i, const std::vector<Eigen::Vector3d>& current, Eigen::Vector3d& centre,
-    Eigen::Vector3d& restCentre) const;
+  /** Cluster i's best rotation onto `current`, found from `near` (its last one). */
+  Eigen::Matrix3d matchCluster(int i, const std::vector<Eigen::Vector3d>& current, const Eigen::Matrix3d& near,
+    Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const;
 
   std::vector<Eigen::Vector3d> Rest;
   std::vector<std::vector<int>> Clusters; // particle i and its neighbours
@@ -65,6 +66,14 @@ private:
 
 /** The rotation of the polar decomposition of A (nearest proper rotation). */
 Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A);
+
+/**
+ * The same rotation, found by Newton's method on the rotations from `near` (a rotation close
+ * to it, e.g. the last one found for a slowly changing A): two or three steps instead of the
+ * eigen-decomposition. Falls back to polarRotation(A) when `near` is not in the basin of the
+ * maximum of tr(R^T A) (a step longer than half a radian, an indefinite Hessian, no convergence).
+ */
+Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near);
 }
 
 #endif

@@ -92,6 +92,50 @@ TEST(OrientedParticles, PolarRotationIsTheNearestRotation)
   EXPECT_TRUE(polarRotation(2.0 * Eigen::Matrix3d::Identity()).isApprox(Eigen::Matrix3d::Identity(), 1e-14));
 }
 
+TEST(OrientedParticles, PolarRotationFromANearbyRotation)
+{
+  // Newton's method from a rotation near the answer, on a cluster's kind of moment matrix (one
+  // strong axis, two weak nearly equal ones, where the closed form through A^T A loses half its
+  // digits): the SVD's rotation to 1e-12. For reflections (whose answer turns with the gap
+  // between the weak axes) the same maximum of tr(R^T A). From afar it is the closed form.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  auto randomRotation = [&](double angle) {
+    return Eigen::AngleAxisd(angle, Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized()).toRotationMatrix();
+  };
+  for (int i = 0; i < 2000; ++i)
+  {
+    Eigen::Matrix3d noise;
+    for (int k = 0; k < 9; ++k)
+    {
+      noise(k / 3, k % 3) = 0.01 * g(rng);
+    }
+    Eigen::Matrix3d A = randomRotation(3.0 * g(rng)) * (Eigen::Vector3d(1.0, 0.02, 0.02).asDiagonal().toDenseMatrix() + noise);
+    if (i % 4 == 0)
+    {
+      A.col(i % 3) *= -1.0; // det(A) < 0: the weakest axis flips
+    }
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d U = svd.matrixU();
+    if ((U * svd.matrixV().transpose()).determinant() < 0.0)
+    {
+      U.col(2) *= -1.0;
+    }
+    const Eigen::Matrix3d expected = U * svd.matrixV().transpose();
+    const Eigen::Matrix3d R = polarRotation(A, expected * randomRotation(i % 2 ? 1e-3 : 0.1));
+    ASSERT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12) << i;
+    if (A.determinant() > 0.0)
+    {
+      ASSERT_NEAR((R - expected).norm(), 0.0, 1e-12) << i;
+    }
+    else
+    {
+      ASSERT_NEAR(R.cwiseProduct(A).sum(), expected.cwiseProduct(A).sum(), 1e-12) << i;
+    }
+    EXPECT_EQ(polarRotation(A, expected * randomRotation(2.5)), polarRotation(A)) << i;
+  }
+}
+
 TEST(OrientedParticles, RestStateIsAFixedPoint)
 {
   const auto c = chain(12);
