@@ -52,11 +52,11 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, vtkIdType n, V
 
 /**
  * Replaces point and cell normal arrays, when the input has them, by ones of the new shape;
- * `moved` marks the triangles that moved, `restCellNormals` keeps those of the rest shape.
+ * `triangleNormals` are the new shape's (from morphedTriangleNormals).
  */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<char>& moved, const vesselmorph::Pieces& pieces,
-  std::vector<Eigen::Vector3d>& restCellNormals)
+  vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<Eigen::Vector3d>& triangleNormals,
+  const vesselmorph::Pieces& pieces)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
   if (!pointNormals)
@@ -86,24 +86,8 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
     vtkSmartPointer<vtkDataArray> array;
     if (static_cast<vtkIdType>(mesh.triangles.size()) == cells)
     {
-      // Only triangles: cell c is triangle c. Those that did not move keep their rest normal.
-      auto normalAt = [&mesh](vesselmorph::ArrayView<Eigen::Vector3d> at, vtkIdType c) {
-        const auto& tri = mesh.triangles[c];
-        return Eigen::Vector3d((at[tri[1]] - at[tri[0]]).cross(at[tri[2]] - at[tri[0]]).normalized());
-      };
-      const bool allMoved = std::find(moved.begin(), moved.end(), 0) == moved.end();
-      if (!allMoved && restCellNormals.size() != mesh.triangles.size())
-      {
-        vesselmorph::resizeHuge(restCellNormals, mesh.triangles.size());
-        vtkSMPTools::For(0, cells, [&](vtkIdType begin, vtkIdType end) {
-          for (vtkIdType c = begin; c < end; ++c)
-          {
-            restCellNormals[c] = normalAt(mesh.points, c);
-          }
-        });
-      }
-      array = vectorArrayLike(cellNormals, cells,
-        [&](vtkIdType c) { return allMoved || moved[c] ? normalAt(points, c) : restCellNormals[c]; });
+      // Only triangles: cell c is triangle c.
+      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) { return triangleNormals[c]; });
     }
     else
     {
@@ -454,8 +438,14 @@ int vtkVesselMorphFilter::RequestData(
     {
       return 1;
     }
-    const std::vector<char> moved = vesselmorph::movedTriangles(model.Mesh, points);
-    if (const int folded = vesselmorph::invertedTriangles(model.Mesh, points, moved))
+    if (model.RestTriangleNormals.empty())
+    {
+      this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
+    }
+    vesselmorph::MorphedNormals normals = vesselmorph::morphedTriangleNormals(model.Mesh, points,
+      vesselmorph::movedTriangles(model.Mesh, points), model.RestTriangleNormals,
+      std::move(this->Model->TriangleNormalStorage));
+    if (const int folded = normals.turned)
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
                       << this->FoldingAdvice() << ".");
@@ -486,7 +476,7 @@ int vtkVesselMorphFilter::RequestData(
       vesselmorph::copyVectors(points, morphed->GetData());
       output->SetPoints(morphed);
     }
-    recomputeNormals(output, model.Mesh, points, moved, *model.Pieces, this->Model->RestCellNormals);
+    recomputeNormals(output, model.Mesh, points, normals.normals, *model.Pieces);
 
     centerlinesOutput->ShallowCopy(tree);
     const auto& where = model.Tree.inputLocations();
@@ -535,6 +525,7 @@ int vtkVesselMorphFilter::RequestData(
       controlPointsOutput->Initialize();
     }
     this->Model->PointStorage = std::move(result.Points);
+    this->Model->TriangleNormalStorage = std::move(normals.normals);
   }
   catch (const vesselmorph::InputError& e)
   {

@@ -34,10 +34,11 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
-  /** The rest surface's triangle normals, once an update has kept some. */
-  std::vector<vesselmorph::Vec3> RestCellNormals;
-  /** The last update's morphed points, whose memory (already resident) the next one reuses. */
+  /** The rest surface's unit triangle normals, from the first update on. */
+  std::vector<vesselmorph::Vec3> RestTriangleNormals;
+  /** The last update's morphed points and triangle normals, whose memory (already resident) the next one reuses. */
   std::vector<vesselmorph::Vec3> PointStorage;
+  std::vector<vesselmorph::Vec3> TriangleNormalStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */
   unsigned long Generation = 0;
 };

@@ -299,25 +299,44 @@ std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
   return triangles;
 }
 
-int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved)
+std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)
 {
-  std::atomic<int> count{ 0 };
+  std::vector<Vec3> normals;
+  resizeHuge(normals, triangles.size(), Vec3(Vec3::Zero()), true);
+  parallelFor(triangles.size(), [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t)
+    {
+      const auto& tri = triangles[t];
+      normals[t] = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]).normalized();
+    }
+  });
+  return normals;
+}
+
+MorphedNormals morphedTriangleNormals(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
+  const std::vector<Vec3>& restNormals, std::vector<Vec3> storage)
+{
+  MorphedNormals result{ std::move(storage), 0 };
+  resizeHuge(result.normals, mesh.triangles.size(), Vec3(Vec3::Zero()), true); // every one is written below
+  std::atomic<int> turned{ 0 };
   parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
-    int inverted = 0;
+    int count = 0;
     for (size_t t = begin; t < end; ++t)
     {
       if (!moved[t])
       {
+        result.normals[t] = restNormals[t];
         continue;
       }
       const auto& tri = mesh.triangles[t];
-      const Vec3 n0 = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
-      const Vec3 n1 = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
-      inverted += n0.dot(n1) <= 0.0;
+      const Vec3 n = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]).normalized();
+      result.normals[t] = n;
+      count += !(n.dot(restNormals[t]) > 0.0);
     }
-    count += inverted;
+    turned += count;
   });
-  return count;
+  result.turned = turned;
+  return result;
 }
 
 namespace

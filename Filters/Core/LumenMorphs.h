@@ -102,8 +102,23 @@ std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> tria
 /** Per triangle, 1 when a vertex of it is at a new place in `after`, else 0. */
 std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
 
-/** Of the triangles `moved` (from movedTriangles), those whose normal turns by more than 90 degrees. */
-int invertedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved);
+/** The unit normal of each triangle at `points` (zero for a degenerate one). */
+std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);
+
+/** @brief The triangles' unit normals after a morph, and how many turned over. */
+struct MorphedNormals
+{
+  std::vector<Vec3> normals;
+  int turned = 0; // moved triangles whose normal turned by 90 degrees or more (or degenerated)
+};
+
+/**
+ * The triangles' normals at `after`: computed for those `moved` (from movedTriangles), the rest
+ * normals (triangleNormals of the rest shape) for the others; one pass that also counts the
+ * triangles turned inside out. `storage` lends its memory to the result.
+ */
+MorphedNormals morphedTriangleNormals(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
+  const std::vector<Vec3>& restNormals, std::vector<Vec3> storage = {});
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,
