@@ -370,7 +370,8 @@ struct Plane
    * The signed distances of a triangle's vertices, and which are above the plane (bit k for
    * vertex k; a point exactly on the plane counts as above it): 0 or 7 when it misses it.
    */
-  unsigned sides(ArrayView<Vec3> points, const Triangle& tri, double d[3]) const
+  template <class Vertices>
+  unsigned sides(ArrayView<Vec3> points, const Vertices& tri, double d[3]) const
   {
     unsigned above = 0;
     for (int k = 0; k < 3; ++k)
@@ -394,9 +395,13 @@ struct Plane
  * section; `crossed` receives the two edges the plane crosses (k: from tri[k] to tri[k + 1]).
  * False when the plane misses the triangle.
  */
-bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Triangle& tri, const double d[3], const Plane& plane,
+template <class Vertices>
+bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, const double d[3], const Plane& plane,
   int crossed[2])
 {
+  // The segment runs like the section loop of an outward-facing surface: from the crossing of
+  // the edge going down through the plane to that of the edge coming up (the triangle's winding
+  // gives its normal, so this is the order that its normal crossed with the plane's points).
   Vec3 crossing[2];
   int found = 0;
   for (int k = 0; k < 3 && found < 2; ++k)
@@ -405,35 +410,43 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Triangle& tri, 
     if ((a >= 0.0) != (b >= 0.0))
     {
       const double w = a / (a - b);
-      crossed[found] = k;
-      crossing[found++] = points[tri[k]] + w * (points[tri[(k + 1) % 3]] - points[tri[k]]);
+      crossed[found++] = k;
+      crossing[a >= 0.0 ? 0 : 1] = points[tri[k]] + w * (points[tri[(k + 1) % 3]] - points[tri[k]]);
     }
   }
   if (found < 2)
   {
     return false;
   }
-  // Orient the segment like the section loop of an outward-facing surface, then add the
-  // signed area of the triangle it spans with the centre.
   const Vec3& c = plane.center;
-  const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
-  if ((crossing[1] - crossing[0]).dot(plane.normal.cross(normal)) < 0.0)
-  {
-    std::swap(crossing[0], crossing[1]);
-  }
-  section.area += 0.5 * (crossing[0] - c).cross(crossing[1] - c).dot(plane.normal);
+  const Vec3 c0 = crossing[0] - c, c1 = crossing[1] - c;
+  section.area += 0.5 * c0.cross(c1).dot(plane.normal);
   const Vec3 ab = crossing[1] - crossing[0];
   section.gap += ab;
-  section.perimeter += ab.norm();
-  const double u = ab.squaredNorm() > 0.0 ? std::clamp((c - crossing[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-  section.nearest = std::min(section.nearest, (crossing[0] + u * ab - c).norm());
-  const double y0 = (crossing[0] - c).dot(plane.side), y1 = (crossing[1] - c).dot(plane.side);
+  const double length2 = ab.squaredNorm();
+  section.perimeter += std::sqrt(length2);
+  // The segment's nearest point to the centre, only where it can beat the nearest so far: along
+  // the segment the squared distance falls at most length^2 / 4 below its smaller end's.
+  const double end2 = std::min(c0.squaredNorm(), c1.squaredNorm());
+  if (end2 - 0.25 * length2 < section.nearest * section.nearest)
+  {
+    const double u = length2 > 0.0 ? std::clamp(-c0.dot(ab) / length2, 0.0, 1.0) : 0.0;
+    section.nearest = std::min(section.nearest, (c0 + u * ab).norm());
+  }
+  const double y0 = c0.dot(plane.side), y1 = c1.dot(plane.side);
   if ((y0 >= 0.0) != (y1 >= 0.0))
   {
-    const double x0 = (crossing[0] - c).dot(plane.ray), x1 = (crossing[1] - c).dot(plane.ray);
+    const double x0 = c0.dot(plane.ray), x1 = c1.dot(plane.ray);
     section.rayCrossings += x0 + (x1 - x0) * y0 / (y0 - y1) > 0.0;
   }
   return true;
+}
+
+CutTriangle cutTriangle(int t, const Triangle& tri, unsigned above)
+{
+  return { t,
+    { static_cast<std::uint32_t>(tri[0]), static_cast<std::uint32_t>(tri[1]), static_cast<std::uint32_t>(tri[2]) },
+    static_cast<unsigned char>(above) };
 }
 
 /**
@@ -451,7 +464,7 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
     const unsigned above = plane.sides(points, triangles[t], d);
     if (addCut(section, points, triangles[t], d, plane, crossed) && cut)
     {
-      cut->push_back({ t, static_cast<unsigned char>(above) });
+      cut->push_back(cutTriangle(t, triangles[t], above));
     }
   }
   return section;
@@ -462,7 +475,7 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
  * same sides of the plane (so that the plane crosses the same edges: the same chain of
  * triangles). False, with `section` undefined, when one has not.
  */
-bool sameCut(ArrayView<Vec3> points, ArrayView<Triangle> triangles, const std::vector<CutTriangle>& earlier,
+bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
   const Plane& plane, PlaneSection& section)
 {
   section = PlaneSection();
@@ -470,11 +483,11 @@ bool sameCut(ArrayView<Vec3> points, ArrayView<Triangle> triangles, const std::v
   double d[3];
   for (const auto& cut : earlier)
   {
-    if (plane.sides(points, triangles[cut.triangle], d) != cut.sides)
+    if (plane.sides(points, cut.vertices, d) != cut.sides)
     {
       return false;
     }
-    addCut(section, points, triangles[cut.triangle], d, plane, crossed);
+    addCut(section, points, cut.vertices, d, plane, crossed);
   }
   return !earlier.empty();
 }
@@ -496,7 +509,7 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
   {
     return false;
   }
-  cut.push_back({ seed, static_cast<unsigned char>(above) });
+  cut.push_back(cutTriangle(seed, triangles[seed], above));
   const int seedExits[2] = { crossed[0], crossed[1] };
   for (const int firstExit : seedExits)
   {
@@ -516,7 +529,7 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
       const auto& tri = triangles[next];
       above = plane.sides(points, tri, d);
       addCut(section, points, tri, d, plane, crossed); // (entered across a crossed edge: it is cut)
-      cut.push_back({ next, static_cast<unsigned char>(above) });
+      cut.push_back(cutTriangle(next, tri, above));
       // Leave by the other crossed edge than the one entered by, (a, b).
       const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
       exit = (c == a && e == b) || (c == b && e == a) ? crossed[1] : crossed[0];
@@ -527,6 +540,54 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
 }
 
 /**
+ * @brief Where each triangle of a loop is in it: an open-addressing table (the loop visits a
+ * triangle at most once), filled when a walk first needs to know whether it is back on the loop.
+ */
+class LoopPositions
+{
+public:
+  void fill(const std::vector<CutTriangle>& loop)
+  {
+    size_t capacity = 16;
+    while (capacity < 2 * loop.size())
+    {
+      capacity *= 2;
+    }
+    Mask = capacity - 1;
+    Slots.assign(capacity, { -1, 0 });
+    for (size_t j = 0; j < loop.size(); ++j)
+    {
+      size_t slot = hash(loop[j].triangle);
+      while (Slots[slot].first >= 0)
+      {
+        slot = (slot + 1) & Mask;
+      }
+      Slots[slot] = { loop[j].triangle, j };
+    }
+  }
+  /** The position of triangle t in the loop, or -1. */
+  std::int64_t find(int t) const
+  {
+    for (size_t slot = hash(t);; slot = (slot + 1) & Mask)
+    {
+      if (Slots[slot].first == t)
+      {
+        return static_cast<std::int64_t>(Slots[slot].second);
+      }
+      if (Slots[slot].first < 0)
+      {
+        return -1;
+      }
+    }
+  }
+
+private:
+  size_t hash(int t) const { return (static_cast<std::uint32_t>(t) * 2654435761u >> 7) & Mask; }
+  std::vector<std::pair<int, size_t>> Slots;
+  size_t Mask = 0;
+};
+
+/**
  * The section of a loop cut earlier (`loop`, in its order round): the triangles whose vertices
  * all kept their side of the plane are cut as before, in the same order; where some crossed,
  * the moved cut is walked across the triangles' edges, each `accept`ed, until it is back on the
@@ -535,7 +596,8 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
  */
 template <class Accept>
 bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
-  const std::vector<CutTriangle>& loop, const Plane& plane, Accept&& accept, PlaneSection& section, size_t& detours)
+  const std::vector<CutTriangle>& loop, const Plane& plane, Accept&& accept, PlaneSection& section, size_t& detours,
+  LoopPositions& positions)
 {
   constexpr size_t Detour = 64;
   const size_t n = loop.size();
@@ -543,7 +605,7 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
   std::vector<char> kept(n);
   for (size_t i = 0; i < n; ++i)
   {
-    kept[i] = plane.sides(points, triangles[loop[i].triangle], &distances[3 * i]) == loop[i].sides;
+    kept[i] = plane.sides(points, loop[i].vertices, &distances[3 * i]) == loop[i].sides;
   }
   const size_t start = std::find(kept.begin(), kept.end(), 1) - kept.begin();
   if (start == n)
@@ -552,17 +614,23 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
   }
   section = PlaneSection();
   int crossed[2];
+  bool positionsFilled = false;
   // Edge k of triangle t crossed (its ends on either side), by the sides recorded for it.
   auto crosses = [](unsigned sides, int k) { return ((sides >> k) & 1u) != ((sides >> ((k + 1) % 3)) & 1u); };
   for (size_t done = 0, i = start; done < n; i = start + done < n ? start + done : start + done - n)
   {
     if (kept[i])
     {
-      addCut(section, points, triangles[loop[i].triangle], &distances[3 * i], plane, crossed);
+      addCut(section, points, loop[i].vertices, &distances[3 * i], plane, crossed);
       ++done;
       continue;
     }
     // Position i moved off: leave the last kept triangle by its edge toward it, then walk.
+    if (!positionsFilled)
+    {
+      positions.fill(loop);
+      positionsFilled = true;
+    }
     const size_t previous = i == 0 ? n - 1 : i - 1;
     int t = loop[previous].triangle, exit = -1;
     for (int k = 0; k < 3 && exit < 0; ++k)
@@ -583,14 +651,10 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
         return false;
       }
       // Back on the loop ahead (up to the start, which closes it), at a triangle kept?
-      for (size_t ahead = 1, j = i + 1 == n ? 0 : i + 1; ahead < Detour && ahead <= n - done;
-           ++ahead, j = j + 1 == n ? 0 : j + 1)
+      if (const std::int64_t j = positions.find(next); j >= 0 && kept[j])
       {
-        if (loop[j].triangle == next && kept[j])
-        {
-          back = j;
-          break;
-        }
+        const size_t ahead = static_cast<size_t>(j) > i ? j - i : j + n - i;
+        back = ahead < Detour && ahead <= n - done ? static_cast<size_t>(j) : n;
       }
       if (back != n)
       {
@@ -938,6 +1002,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   parallelFor(near.size(), [&](size_t first, size_t last) {
     std::vector<CutTriangle> walked;
     std::vector<int> spanning;
+    LoopPositions positions;
     for (size_t n = first; n < last; ++n)
     {
       const size_t k = near[n];
@@ -963,8 +1028,8 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       PlaneSection now;
       auto inSpan = [&](int t) { return Index.spans(t, loc.branch, loc.s, WideSectionMargin * r); };
       size_t detours = 0;
-      if (place.loop ? followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours)
-                     : sameCut(after, Mesh.triangles, place.cut, plane, now))
+      if (place.loop ? followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions)
+                     : sameCut(after, place.cut, plane, now))
       {
         ++Followed;
         Detours += detours;

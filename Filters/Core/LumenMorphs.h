@@ -226,10 +226,15 @@ struct PlaneSection
   bool surroundsCenter() const { return rayCrossings % 2 == 1; }
 };
 
-/** @brief A triangle a plane cuts, and which of its vertices lie above the plane (bit k: vertex k). */
+/**
+ * @brief A triangle a plane cuts, its vertices (kept here: re-measuring a section then reads
+ * them in the cut's order rather than across the mesh's triangles) and which of them lie above
+ * the plane (bit k: vertex k).
+ */
 struct CutTriangle
 {
   int triangle = -1;
+  std::array<std::uint32_t, 3> vertices{};
   unsigned char sides = 0;
 };
 
