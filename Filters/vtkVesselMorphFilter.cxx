@@ -50,9 +50,21 @@ vtkSmartPointer<vtkDataArray> vectorArrayLike(vtkDataArray* like, vtkIdType n, V
   return array;
 }
 
+/** A surface's cell normals: its active ones, else an array named Normals, of 3 components; or nullptr. */
+vtkDataArray* cellNormalsArray(vtkPolyData* surface)
+{
+  vtkDataArray* normals = surface->GetCellData()->GetNormals();
+  if (!normals)
+  {
+    normals = surface->GetCellData()->GetArray("Normals");
+  }
+  return normals && normals->GetNumberOfComponents() == 3 ? normals : nullptr;
+}
+
 /**
  * Replaces point and cell normal arrays, when the input has them, by ones of the new shape;
- * `triangleNormals` are the new shape's (from morphedTriangleNormals).
+ * `triangleNormals` are the new shape's triangle normals when its cells are the triangles
+ * (from turnedTriangles).
  */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<Eigen::Vector3d>& triangleNormals,
@@ -75,12 +87,7 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
       output->GetPointData()->SetNormals(array);
     }
   }
-  vtkDataArray* cellNormals = output->GetCellData()->GetNormals();
-  if (!cellNormals)
-  {
-    cellNormals = output->GetCellData()->GetArray("Normals");
-  }
-  if (cellNormals && cellNormals->GetNumberOfComponents() == 3)
+  if (vtkDataArray* cellNormals = cellNormalsArray(output))
   {
     const vtkIdType cells = output->GetNumberOfCells();
     vtkSmartPointer<vtkDataArray> array;
@@ -438,14 +445,15 @@ int vtkVesselMorphFilter::RequestData(
     {
       return 1;
     }
-    if (model.RestTriangleNormals.empty())
+    // Cell normals of a surface of triangles come out of the pass that looks for turned triangles.
+    const bool triangleNormals = cellNormalsArray(surface) &&
+      static_cast<vtkIdType>(model.Mesh.triangles.size()) == surface->GetNumberOfCells();
+    if (triangleNormals && model.RestTriangleNormals.empty())
     {
       this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
     }
-    vesselmorph::MorphedNormals normals = vesselmorph::morphedTriangleNormals(model.Mesh, points,
-      vesselmorph::movedTriangles(model.Mesh, points), model.RestTriangleNormals,
-      std::move(this->Model->TriangleNormalStorage));
-    if (const int folded = normals.turned)
+    if (const int folded = vesselmorph::turnedTriangles(model.Mesh, points, vesselmorph::movedTriangles(model.Mesh, points),
+          triangleNormals ? &this->Model->TriangleNormals : nullptr, triangleNormals ? &model.RestTriangleNormals : nullptr))
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
                       << this->FoldingAdvice() << ".");
@@ -476,7 +484,7 @@ int vtkVesselMorphFilter::RequestData(
       vesselmorph::copyVectors(points, morphed->GetData());
       output->SetPoints(morphed);
     }
-    recomputeNormals(output, model.Mesh, points, normals.normals, *model.Pieces);
+    recomputeNormals(output, model.Mesh, points, model.TriangleNormals, *model.Pieces);
 
     centerlinesOutput->ShallowCopy(tree);
     const auto& where = model.Tree.inputLocations();
@@ -525,7 +533,6 @@ int vtkVesselMorphFilter::RequestData(
       controlPointsOutput->Initialize();
     }
     this->Model->PointStorage = std::move(result.Points);
-    this->Model->TriangleNormalStorage = std::move(normals.normals);
   }
   catch (const vesselmorph::InputError& e)
   {

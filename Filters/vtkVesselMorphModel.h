@@ -34,11 +34,11 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
-  /** The rest surface's unit triangle normals, from the first update on. */
+  /** For a surface of triangles with cell normals: the rest shape's and the last update's (memory reused). */
   std::vector<vesselmorph::Vec3> RestTriangleNormals;
-  /** The last update's morphed points and triangle normals, whose memory (already resident) the next one reuses. */
+  std::vector<vesselmorph::Vec3> TriangleNormals;
+  /** The last update's morphed points, whose memory (already resident) the next one reuses. */
   std::vector<vesselmorph::Vec3> PointStorage;
-  std::vector<vesselmorph::Vec3> TriangleNormalStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */
   unsigned long Generation = 0;
 };

@@ -313,11 +313,13 @@ std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tr
   return normals;
 }
 
-MorphedNormals morphedTriangleNormals(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
-  const std::vector<Vec3>& restNormals, std::vector<Vec3> storage)
+int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
+  std::vector<Vec3>* normals, const std::vector<Vec3>* restNormals)
 {
-  MorphedNormals result{ std::move(storage), 0 };
-  resizeHuge(result.normals, mesh.triangles.size(), Vec3(Vec3::Zero()), true); // every one is written below
+  if (normals)
+  {
+    resizeHuge(*normals, mesh.triangles.size(), Vec3(Vec3::Zero()), true); // every one is written below
+  }
   std::atomic<int> turned{ 0 };
   parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
     int count = 0;
@@ -325,18 +327,28 @@ MorphedNormals morphedTriangleNormals(const SurfaceMesh& mesh, ArrayView<Vec3> a
     {
       if (!moved[t])
       {
-        result.normals[t] = restNormals[t];
+        if (normals)
+        {
+          (*normals)[t] = (*restNormals)[t];
+        }
         continue;
       }
       const auto& tri = mesh.triangles[t];
-      const Vec3 n = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]).normalized();
-      result.normals[t] = n;
-      count += !(n.dot(restNormals[t]) > 0.0);
+      const Vec3 now = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
+      if (normals)
+      {
+        (*normals)[t] = now.normalized();
+        count += !((*normals)[t].dot((*restNormals)[t]) > 0.0);
+      }
+      else
+      {
+        const Vec3 rest = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+        count += !(now.dot(rest) > 0.0);
+      }
     }
     turned += count;
   });
-  result.turned = turned;
-  return result;
+  return turned;
 }
 
 namespace

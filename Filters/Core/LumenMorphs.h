@@ -105,20 +105,14 @@ std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 /** The unit normal of each triangle at `points` (zero for a degenerate one). */
 std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);
 
-/** @brief The triangles' unit normals after a morph, and how many turned over. */
-struct MorphedNormals
-{
-  std::vector<Vec3> normals;
-  int turned = 0; // moved triangles whose normal turned by 90 degrees or more (or degenerated)
-};
-
 /**
- * The triangles' normals at `after`: computed for those `moved` (from movedTriangles), the rest
- * normals (triangleNormals of the rest shape) for the others; one pass that also counts the
- * triangles turned inside out. `storage` lends its memory to the result.
+ * How many of the triangles `moved` (from movedTriangles) turned over at `after`: their normal
+ * by 90 degrees or more from the rest shape's (or degenerated). When `normals` is given it also
+ * receives, in the same pass, every triangle's unit normal at `after`: computed for the moved
+ * ones, taken from `restNormals` (triangleNormals of the rest shape, then required) for the others.
  */
-MorphedNormals morphedTriangleNormals(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
-  const std::vector<Vec3>& restNormals, std::vector<Vec3> storage = {});
+int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
+  std::vector<Vec3>* normals = nullptr, const std::vector<Vec3>* restNormals = nullptr);
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,

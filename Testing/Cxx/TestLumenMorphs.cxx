@@ -110,7 +110,7 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     EXPECT_NEAR(changes[0].areaScale, 1.0 - p / 100.0, 5e-3 * (1.0 - p / 100.0));
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
     const auto moved = movedTriangles(t.mesh, after);
-    EXPECT_EQ(morphedTriangleNormals(t.mesh, after, moved, triangleNormals(t.mesh.points, t.mesh.triangles)).turned, 0);
+    EXPECT_EQ(turnedTriangles(t.mesh, after, moved), 0);
     std::vector<char> expected(t.mesh.triangles.size(), 0); // every triangle with a vertex of the narrowed part
     for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
     {
@@ -152,8 +152,7 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
     }
   }
   EXPECT_NEAR(largest, 0.7, 1e-12);
-  EXPECT_EQ(morphedTriangleNormals(t.mesh, after, movedTriangles(t.mesh, after),
-              triangleNormals(t.mesh.points, t.mesh.triangles)).turned, 0);
+  EXPECT_EQ(turnedTriangles(t.mesh, after, movedTriangles(t.mesh, after)), 0);
   // The central section grows by about ((r + H) / r)^2 (normals are smoothed, so a little less).
   const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(a.center) }).changes(after);
   EXPECT_NEAR(changes[0].areaScale, std::pow(1.7, 2), 0.05 * std::pow(1.7, 2));
@@ -170,7 +169,7 @@ TEST(Aneurysm, RejectsASphereThatMissesTheWall)
   EXPECT_THROW(validate(a), InputError);
 }
 
-TEST(MorphedNormals, CountTheTrianglesTurnedOverAndKeepTheRestNormalsOfTheOthers)
+TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
 {
   // A wave running round the tube over a stretch of it: vertices slide along their ring by up
   // to two spacings, so some triangles overlap their neighbours and turn over, others only tilt.
@@ -186,7 +185,8 @@ TEST(MorphedNormals, CountTheTrianglesTurnedOverAndKeepTheRestNormalsOfTheOthers
   }
   const auto rest = triangleNormals(t.mesh.points, t.mesh.triangles);
   const auto moved = movedTriangles(t.mesh, after);
-  const auto morphed = morphedTriangleNormals(t.mesh, after, moved, rest);
+  std::vector<Vec3> normals;
+  const int counted = turnedTriangles(t.mesh, after, moved, &normals, &rest);
   int turned = 0;
   for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
   {
@@ -194,14 +194,15 @@ TEST(MorphedNormals, CountTheTrianglesTurnedOverAndKeepTheRestNormalsOfTheOthers
     auto cross = [&](ArrayView<Vec3> x) { return Vec3((x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]])); };
     const Vec3 before = cross(t.mesh.points), now = cross(after);
     ASSERT_NEAR((rest[k] - before.normalized()).norm(), 0.0, 1e-15) << k;
-    ASSERT_NEAR((morphed.normals[k] - now.normalized()).norm(), 0.0, 1e-12) << k;
+    ASSERT_NEAR((normals[k] - now.normalized()).norm(), 0.0, 1e-12) << k;
     if (!moved[k])
     {
-      ASSERT_EQ(morphed.normals[k], rest[k]) << k;
+      ASSERT_EQ(normals[k], rest[k]) << k;
     }
     turned += before.dot(now) <= 0.0;
   }
-  EXPECT_EQ(morphed.turned, turned);
+  EXPECT_EQ(counted, turned);
+  EXPECT_EQ(turnedTriangles(t.mesh, after, moved), turned); // counted the same without the normals
   EXPECT_GT(turned, 20);
   EXPECT_LT(turned, std::count(moved.begin(), moved.end(), 1) / 2);
 }
