@@ -966,6 +966,18 @@ SectionMonitor::SectionMonitor(
 {
 }
 
+namespace
+{
+/**
+ * Whether a rest section of this (signed: negative where the surface faces inward) area and
+ * nearest wall distance is one a change can be measured against.
+ */
+bool restMeasured(double area, double nearest)
+{
+  return area != 0.0 && std::isfinite(area) && std::isfinite(nearest) && nearest > 0.0;
+}
+}
+
 std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const Pieces& pieces)
 {
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
@@ -1032,6 +1044,10 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
         }
         place.cut.shrink_to_fit();
       }
+      if (whole && !restMeasured(Rest[k].area, Rest[k].nearest))
+      {
+        continue; // no section here at rest (say, a centerline point beyond the surface): nothing to compare
+      }
       const Plane plane(place.center, place.normal);
       // Usually no vertex of the rest cut crosses the plane: the same triangles are cut. Else, on a
       // whole surface, the cut moved along the wall: walk it from the rest cut's triangles still
@@ -1069,7 +1085,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<SectionChange> changes(Where.size());
   for (size_t k = 0; k < Where.size(); ++k)
   {
-    if (oldArea[k] > 0.0 && newArea[k] > 0.0 && std::isfinite(oldNearest[k]) && oldNearest[k] > 0.0)
+    if (restMeasured(oldArea[k], oldNearest[k]) && newArea[k] / oldArea[k] > 0.0)
     {
       changes[k] = { newNearest[k] / oldNearest[k], newArea[k] / oldArea[k] };
     }

@@ -20,7 +20,8 @@ struct Tube
   SurfaceBinding binding;
 };
 
-Tube tube(VesselShape shape = VesselShape::Straight)
+/** A closed tube 20 long, radius 1; `inward`: its triangles wound the other way (normals inward). */
+Tube tube(VesselShape shape = VesselShape::Straight, bool inward = false)
 {
   VesselParameters p;
   p.shape = shape;
@@ -29,6 +30,15 @@ Tube tube(VesselShape shape = VesselShape::Straight)
   Tube t;
   t.centerline = idealizedCenterline(p);
   t.mesh = sweptTube(t.centerline, p.resolution);
+  if (inward)
+  {
+    std::vector<Triangle> flipped(t.mesh.triangles.begin(), t.mesh.triangles.end());
+    for (auto& tri : flipped)
+    {
+      std::swap(tri[1], tri[2]);
+    }
+    t.mesh.triangles = std::move(flipped);
+  }
   CenterlineInput input;
   input.points = t.centerline.points;
   input.radius = t.centerline.radius;
@@ -129,6 +139,27 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
         EXPECT_EQ(after[i], t.mesh.points[i]);
       }
     }
+  }
+}
+
+TEST(Sections, ChangesOnAnInwardFacingSurface)
+{
+  // Section areas come out negative where the normals face inward (as the VMTK aorta's do): the
+  // change is still their ratio. A stenosis closing half the area, on both windings of one tube.
+  for (const bool inward : { false, true })
+  {
+    auto t = tube(VesselShape::Curved, inward);
+    StenosisParameters s;
+    s.center = { 0, 10.0 };
+    s.areaReduction = 50.0;
+    s.width = 1.5;
+    const auto after = applyStenosis(t.tree, t.binding, t.mesh, s);
+    SectionMonitor monitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(t.tree.position(0, 10.0)) });
+    const auto changes = monitor.changes(after);
+    EXPECT_NEAR(changes[0].areaScale, 0.5, 5e-3) << inward;
+    EXPECT_NEAR(changes[0].radiusScale, std::sqrt(0.5), 5e-3) << inward;
+    const auto counts = monitor.lastCounts();
+    EXPECT_EQ(counts.followed + counts.walked + counts.spanning, 1u) << inward;
   }
 }
 

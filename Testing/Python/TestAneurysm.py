@@ -97,4 +97,14 @@ def to_centerline(points):
 vt.check(np.all(to_centerline(real_after[near]) > to_centerline(real_before[near])),
          "VMTK aorta (inward-oriented surface): the wall moves away from the centerline")
 vt.check(moved[distance >= 15.0 + snapped + 1e-9].max() == 0.0, "VMTK aorta: nothing moves beyond R")
+# The sections re-measured on the inward-facing wall (signed areas come out negative there): the
+# area grows at the bulge and stays where the sphere leaves the wall alone.
+before_area = np.asarray(vt.fetch(Aneurysm(Input=real, Centerlines=lines, Center=list(centre), Radius=15.0,
+                                           Exponent=2.0, Height=1e-9), 1).PointData["CenterlineSectionArea"])
+after_area = np.asarray(vt.fetch(bulge, 1).PointData["CenterlineSectionArea"])
+growth = after_area / before_area
+print("VMTK aorta: section area at the bulge x%.3f, largest x%.3f" % (growth[60], growth.max()))
+vt.check(growth[60] > 1.5, "VMTK aorta: the section at the bulge's centre grows (x%.3f)" % growth[60])
+vt.check(np.all(growth[np.linalg.norm(cl - centre, axis=1) > 15.0 + 10.0] == 1.0),
+         "VMTK aorta: sections well away from the sphere keep their area")
 vt.finish()
