@@ -446,14 +446,15 @@ int vtkVesselMorphFilter::RequestData(
       return 1;
     }
     // Cell normals of a surface of triangles come out of the pass that looks for turned triangles.
-    const bool triangleNormals = cellNormalsArray(surface) &&
+    const bool withCellNormals = cellNormalsArray(surface) &&
       static_cast<vtkIdType>(model.Mesh.triangles.size()) == surface->GetNumberOfCells();
-    if (triangleNormals && model.RestTriangleNormals.empty())
+    if (withCellNormals && model.RestTriangleNormals.empty())
     {
       this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
     }
-    if (const int folded = vesselmorph::turnedTriangles(model.Mesh, points, vesselmorph::movedTriangles(model.Mesh, points),
-          triangleNormals ? &this->Model->TriangleNormals : nullptr, triangleNormals ? &model.RestTriangleNormals : nullptr))
+    const int folded = vesselmorph::turnedTriangles(model.Mesh, points, vesselmorph::movedTriangles(model.Mesh, points),
+      withCellNormals ? &this->Model->TriangleNormals : nullptr, withCellNormals ? &model.RestTriangleNormals : nullptr);
+    if (folded > 0)
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
                       << this->FoldingAdvice() << ".");

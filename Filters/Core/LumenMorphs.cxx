@@ -412,8 +412,8 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, 
   int crossed[2])
 {
   // The segment runs like the section loop of an outward-facing surface: from the crossing of
-  // the edge going down through the plane to that of the edge coming up (the triangle's winding
-  // gives its normal, so this is the order that its normal crossed with the plane's points).
+  // the edge that goes down through the plane to that of the edge that comes up, which for a
+  // triangle wound about its normal n is the direction of (plane normal) x n.
   Vec3 crossing[2];
   int found = 0;
   for (int k = 0; k < 3 && found < 2; ++k)
