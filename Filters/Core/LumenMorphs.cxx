@@ -663,7 +663,8 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
         return false;
       }
       // Back on the loop ahead (up to the start, which closes it), at a triangle kept?
-      if (const std::int64_t j = positions.find(next); j >= 0 && kept[j])
+      const std::int64_t j = positions.find(next);
+      if (j >= 0 && kept[j])
       {
         const size_t ahead = static_cast<size_t>(j) > i ? j - i : j + n - i;
         back = ahead < Detour && ahead <= n - done ? static_cast<size_t>(j) : n;
@@ -682,7 +683,7 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
         }
         break;
       }
-      if (!accept(next))
+      if (j < 0 && !accept(next)) // (the loop's own triangles were accepted when it was walked)
       {
         return false;
       }
