@@ -34,6 +34,18 @@ Chain chain(int n)
   return c;
 }
 
+/** The rotation nearest A by a Jacobi SVD: U diag(1, 1, det) V^T. */
+Eigen::Matrix3d nearestRotationBySvd(const Eigen::Matrix3d& A)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU();
+  if ((U * svd.matrixV().transpose()).determinant() < 0.0)
+  {
+    U.col(2) *= -1.0;
+  }
+  return U * svd.matrixV().transpose();
+}
+
 Eigen::Matrix3d someRotation()
 {
   return Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
@@ -72,18 +84,13 @@ TEST(OrientedParticles, PolarRotationIsTheNearestRotation)
     {
       A.col(i % 3) *= 1e-9;
     }
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d U = svd.matrixU();
-    if ((U * svd.matrixV().transpose()).determinant() < 0.0)
-    {
-      U.col(2) *= -1.0;
-    }
-    const Eigen::Matrix3d expected = U * svd.matrixV().transpose();
+    const Eigen::Matrix3d expected = nearestRotationBySvd(A);
+    const Eigen::Vector3d singularValues = Eigen::JacobiSVD<Eigen::Matrix3d>(A).singularValues();
     const Eigen::Matrix3d R = polarRotation(A);
     ASSERT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12) << i;
     ASSERT_NEAR(R.determinant(), 1.0, 1e-12) << i;
     ASSERT_NEAR(R.cwiseProduct(A).sum(), expected.cwiseProduct(A).sum(), 1e-12 * (1.0 + A.norm())) << i;
-    if (svd.singularValues()(1) > 1e-3 * svd.singularValues()(0))
+    if (singularValues(1) > 1e-3 * singularValues(0))
     {
       ASSERT_NEAR((R - expected).norm(), 0.0, 1e-9) << i; // unique when the two strongest axes are
     }
@@ -115,13 +122,7 @@ TEST(OrientedParticles, PolarRotationFromANearbyRotation)
     {
       A.col(i % 3) *= -1.0; // det(A) < 0: the weakest axis flips
     }
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d U = svd.matrixU();
-    if ((U * svd.matrixV().transpose()).determinant() < 0.0)
-    {
-      U.col(2) *= -1.0;
-    }
-    const Eigen::Matrix3d expected = U * svd.matrixV().transpose();
+    const Eigen::Matrix3d expected = nearestRotationBySvd(A);
     const Eigen::Matrix3d R = polarRotation(A, expected * randomRotation(i % 2 ? 1e-3 : 0.1));
     ASSERT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12) << i;
     if (A.determinant() > 0.0)
