@@ -39,15 +39,26 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A)
   return U * V.transpose();
 }
 
-Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near)
+namespace
 {
-  // Maximises f(R) = tr(R^T A). With B = R^T A, f(R exp([w]x)) ~ tr B + g.w - w^T H w / 2,
-  // g = 2 axial(skew B), H = tr(B) I - sym(B); the step is w = H^-1 g. A positive definite H
-  // at the converged R marks the maximum over the rotations (every other critical point is a
-  // saddle or a minimum), so the result is the closed form's.
-  Eigen::Quaterniond q(near);
-  Eigen::Matrix3d R = near;
-  for (int k = 0; k < 5; ++k)
+/**
+ * @brief Newton's method for the polar rotation of A from a rotation near it: maximises
+ * f(R) = tr(R^T A). With B = R^T A, f(R exp([w]x)) ~ tr B + g.w - w^T H w / 2, g = 2 axial(skew B),
+ * H = tr(B) I - sym(B); the step is w = H^-1 g. A positive definite H at the converged R marks
+ * the maximum over the rotations (every other critical point is a saddle or a minimum), so the
+ * result is the closed form's.
+ */
+class PolarNewton
+{
+public:
+  PolarNewton(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near)
+    : A(A)
+    , Q(near)
+    , R(near)
+  {
+  }
+  /** One step; false once converged or out of the maximum's basin (then the closed form is used). */
+  bool step()
   {
     const Eigen::Matrix3d B = R.transpose() * A;
     const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
@@ -59,7 +70,7 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& n
     const double det = h00 * c00 + h01 * c01 + h02 * c02;
     if (!(h00 > 0.0 && c00 > 0.0 && det > 0.0)) // Sylvester's criterion (leading minors)
     {
-      break;
+      return false;
     }
     const double c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = h00 * h11 - h01 * h01;
     const Eigen::Vector3d w = Eigen::Vector3d(c00 * g(0) + c01 * g(1) + c02 * g(2),
@@ -68,17 +79,48 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& n
     const double length2 = w.squaredNorm();
     if (!(length2 < 0.25))
     {
-      break;
+      return false;
     }
     // exp([w]x) to second order, as a unit quaternion: R stays a rotation to rounding.
-    q = (q * Eigen::Quaterniond(1.0, 0.5 * w(0), 0.5 * w(1), 0.5 * w(2))).normalized();
-    R = q.toRotationMatrix();
-    if (length2 < 1e-16) // Newton's error after a step is of order |w|^2
-    {
-      return R;
-    }
+    Q = (Q * Eigen::Quaterniond(1.0, 0.5 * w(0), 0.5 * w(1), 0.5 * w(2))).normalized();
+    R = Q.toRotationMatrix();
+    Converged = length2 < 1e-16; // Newton's error after a step is of order |w|^2
+    return !Converged;
   }
-  return polarRotation(A);
+  Eigen::Matrix3d result() const { return Converged ? R : polarRotation(A); }
+
+private:
+  const Eigen::Matrix3d& A;
+  Eigen::Quaterniond Q;
+  Eigen::Matrix3d R;
+  bool Converged = false;
+};
+
+constexpr int MaxNewtonSteps = 5;
+}
+
+Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near)
+{
+  PolarNewton newton(A, near);
+  for (int k = 0; k < MaxNewtonSteps && newton.step(); ++k)
+  {
+  }
+  return newton.result();
+}
+
+void polarRotations(const Eigen::Matrix3d& A1, const Eigen::Matrix3d& A2, Eigen::Matrix3d& R1, Eigen::Matrix3d& R2)
+{
+  // Two independent chains of dependent arithmetic, stepped together so that the processor
+  // overlaps them.
+  PolarNewton first(A1, R1), second(A2, R2);
+  bool firstGoing = true, secondGoing = true;
+  for (int k = 0; k < MaxNewtonSteps && (firstGoing || secondGoing); ++k)
+  {
+    firstGoing = firstGoing && first.step();
+    secondGoing = secondGoing && second.step();
+  }
+  R1 = first.result();
+  R2 = second.result();
 }
 
 OrientedParticles::OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vector<std::vector<int>> neighbours,
@@ -127,8 +169,8 @@ double OrientedParticles::kineticEnergy() const
   return e;
 }
 
-Eigen::Matrix3d OrientedParticles::matchCluster(int i, const std::vector<Eigen::Vector3d>& current,
-  const Eigen::Matrix3d& near, Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const
+Eigen::Matrix3d OrientedParticles::momentMatrix(int i, const std::vector<Eigen::Vector3d>& current,
+  Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const
 {
   const auto& cluster = Clusters[i];
   centre.setZero();
@@ -146,7 +188,25 @@ Eigen::Matrix3d OrientedParticles::matchCluster(int i, const std::vector<Eigen::
     // Point term plus the particle's own ellipsoid (Mueller & Chentanez 2011, eq. 9).
     A += (current[j] - centre) * (Rest[j] - restCentre).transpose() + SphereTerm * Rotations[j];
   }
-  return polarRotation(A, near);
+  return A;
+}
+
+void OrientedParticles::matchClusters(const std::vector<Eigen::Vector3d>& current,
+  std::vector<Eigen::Matrix3d>& matched, std::vector<Eigen::Vector3d>& centres,
+  std::vector<Eigen::Vector3d>& restCentres) const
+{
+  const size_t n = current.size();
+  for (size_t i = 0; i + 1 < n; i += 2)
+  {
+    const Eigen::Matrix3d A1 = momentMatrix(static_cast<int>(i), current, centres[i], restCentres[i]);
+    const Eigen::Matrix3d A2 = momentMatrix(static_cast<int>(i + 1), current, centres[i + 1], restCentres[i + 1]);
+    polarRotations(A1, A2, matched[i], matched[i + 1]);
+  }
+  if (n % 2 == 1)
+  {
+    const Eigen::Matrix3d A = momentMatrix(static_cast<int>(n - 1), current, centres[n - 1], restCentres[n - 1]);
+    matched[n - 1] = polarRotation(A, matched[n - 1]);
+  }
 }
 
 void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
@@ -162,22 +222,20 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
     predicted[handle] = handlePosition;
   }
   auto fixed = [&](size_t i) { return Pinned[i] || static_cast<int>(i) == handle; };
-  std::vector<Eigen::Vector3d> shift(n);
+  std::vector<Eigen::Vector3d> shift(n), centres(n), restCentres(n);
   std::vector<int> count(n);
   // Each cluster's rotation changes little from round to round: the last one starts the next.
   std::vector<Eigen::Matrix3d> matched = Rotations;
   for (int round = 0; round < Parameters.iterations; ++round)
   {
+    matchClusters(predicted, matched, centres, restCentres);
     std::fill(shift.begin(), shift.end(), Eigen::Vector3d::Zero());
     std::fill(count.begin(), count.end(), 0);
     for (size_t i = 0; i < n; ++i)
     {
-      Eigen::Vector3d centre, restCentre;
-      const Eigen::Matrix3d R = matchCluster(static_cast<int>(i), predicted, matched[i], centre, restCentre);
-      matched[i] = R;
       for (int j : Clusters[i])
       {
-        const Eigen::Vector3d goal = centre + R * (Rest[j] - restCentre);
+        const Eigen::Vector3d goal = centres[i] + matched[i] * (Rest[j] - restCentres[i]);
         shift[j] += goal - predicted[j];
         ++count[j];
       }
@@ -191,11 +249,7 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
       }
     }
   }
-  for (size_t i = 0; i < n; ++i)
-  {
-    Eigen::Vector3d centre, restCentre;
-    matched[i] = matchCluster(static_cast<int>(i), predicted, matched[i], centre, restCentre);
-  }
+  matchClusters(predicted, matched, centres, restCentres);
   for (size_t i = 0; i < n; ++i)
   {
     Velocities[i] = fixed(i) ? Eigen::Vector3d::Zero()

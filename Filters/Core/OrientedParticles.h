@@ -50,9 +50,12 @@ public:
   double kineticEnergy() const;
 
 private:
-  /** Cluster i's best rotation onto `current`, found from `near` (its last one). */
-  Eigen::Matrix3d matchCluster(int i, const std::vector<Eigen::Vector3d>& current, const Eigen::Matrix3d& near,
-    Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const;
+  /** Cluster i's moment matrix at `current`, and its centres there and at rest. */
+  Eigen::Matrix3d momentMatrix(int i, const std::vector<Eigen::Vector3d>& current, Eigen::Vector3d& centre,
+    Eigen::Vector3d& restCentre) const;
+  /** Every cluster's best rotation onto `current`, each found from its last one (`matched` in, out). */
+  void matchClusters(const std::vector<Eigen::Vector3d>& current, std::vector<Eigen::Matrix3d>& matched,
+    std::vector<Eigen::Vector3d>& centres, std::vector<Eigen::Vector3d>& restCentres) const;
 
   std::vector<Eigen::Vector3d> Rest;
   std::vector<std::vector<int>> Clusters; // particle i and its neighbours
@@ -74,6 +77,9 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A);
  * maximum of tr(R^T A) (a step longer than half a radian, an indefinite Hessian, no convergence).
  */
 Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near);
+
+/** The same for two matrices at once (R1, R2: the rotations near them in, theirs out), faster than one by one. */
+void polarRotations(const Eigen::Matrix3d& A1, const Eigen::Matrix3d& A2, Eigen::Matrix3d& R1, Eigen::Matrix3d& R2);
 }
 
 #endif

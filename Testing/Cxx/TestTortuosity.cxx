@@ -133,7 +133,14 @@ TEST(OrientedParticles, PolarRotationFromANearbyRotation)
     {
       ASSERT_NEAR(R.cwiseProduct(A).sum(), expected.cwiseProduct(A).sum(), 1e-12) << i;
     }
-    EXPECT_EQ(polarRotation(A, expected * randomRotation(2.5)), polarRotation(A)) << i;
+    const Eigen::Matrix3d far = expected * randomRotation(2.5);
+    EXPECT_EQ(polarRotation(A, far), polarRotation(A)) << i;
+    // Two at once, one of them from afar: each the same as alone.
+    Eigen::Matrix3d R1 = expected * randomRotation(1e-3), R2 = far;
+    const Eigen::Matrix3d alone1 = polarRotation(A, R1), alone2 = polarRotation(A.transpose(), R2);
+    polarRotations(A, A.transpose(), R1, R2);
+    EXPECT_EQ(R1, alone1) << i;
+    EXPECT_EQ(R2, alone2) << i;
   }
 }
 
