@@ -1,5 +1,8 @@
 #include "SegmentSearch.h"
 
+#include "HugePages.h"
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,6 +32,17 @@ SegmentSearch::SegmentSearch(const std::vector<RadiusSegment>& segments)
     build(stored, 0, static_cast<int>(stored.size()));
   }
   Segments = std::move(stored);
+  std::vector<double> radii;
+  for (const auto& segment : segments)
+  {
+    AllRadiiFinite = AllRadiiFinite && std::isfinite(segment.radiusA) && std::isfinite(segment.radiusB);
+    radii.push_back(std::abs(segment.radiusA));
+  }
+  if (!radii.empty())
+  {
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    MedianRadius = radii[radii.size() / 2];
+  }
 }
 
 int SegmentSearch::build(std::vector<Stored>& segments, int begin, int end)
@@ -73,6 +87,29 @@ int SegmentSearch::build(std::vector<Stored>& segments, int begin, int end)
   return id;
 }
 
+inline void SegmentSearch::score(int i, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const
+{
+  const Stored& s = Segments[i];
+  const double t = std::clamp((q - s.a).dot(s.ab) * s.inverseLength2, 0.0, 1.0);
+  const double d2 = (s.a + t * s.ab - q).squaredNorm();
+  const double r = (1.0 - t) * s.radiusA + t * s.radiusB;
+  const double r2 = r * r;
+  // Most segments lose by far: a product tells them apart before the division, with a margin
+  // (1e-12, thousands of roundings) that lets through every score at or below the best.
+  if (!(d2 <= bestScore2 * r2 * (1.0 + 1e-12)))
+  {
+    return;
+  }
+  const double score2 = d2 / r2;
+  if (score2 < bestScore2 || (score2 == bestScore2 && s.index < best.segment))
+  {
+    bestScore2 = score2;
+    bestDistance2 = d2;
+    best.segment = s.index;
+    best.t = t;
+  }
+}
+
 SegmentSearch::Nearest SegmentSearch::nearest(const Vec3& q) const
 {
   Nearest best;
@@ -106,18 +143,7 @@ SegmentSearch::Nearest SegmentSearch::nearest(const Vec3& q) const
     {
       for (int i = node.first; i < node.first + node.count; ++i)
       {
-        const Stored& s = Segments[i];
-        const double t = std::clamp((q - s.a).dot(s.ab) * s.inverseLength2, 0.0, 1.0);
-        const double d2 = (s.a + t * s.ab - q).squaredNorm();
-        const double r = (1.0 - t) * s.radiusA + t * s.radiusB;
-        const double score2 = d2 / (r * r);
-        if (score2 < bestScore2 || (score2 == bestScore2 && s.index < best.segment))
-        {
-          bestScore2 = score2;
-          bestDistance2 = d2;
-          best.segment = s.index;
-          best.t = t;
-        }
+        score(i, q, best, bestScore2, bestDistance2);
       }
       continue;
     }
@@ -137,5 +163,191 @@ SegmentSearch::Nearest SegmentSearch::nearest(const Vec3& q) const
   }
   best.distance = std::sqrt(bestDistance2);
   return best;
+}
+
+void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candidate>& out) const
+{
+  // A point q of the box lies within h of its centre c, so a segment scores at q at least
+  // (d(c) - h) / (its larger radius) and at most (d(c) + h) / (its smaller one). The margins
+  // cover the roundings of these bounds.
+  out.clear();
+  const Vec3 c = 0.5 * (lo + hi);
+  const double h = 0.5 * (hi - lo).norm() * (1.0 + 1e-9) + 1e-300;
+  double most = std::numeric_limits<double>::infinity(); // the best score is at most this, all over the box
+  struct Pending
+  {
+    int node;
+    double least2;
+  };
+  auto least2 = [&](const Node& node) {
+    return (node.lo - hi).cwiseMax(lo - node.hi).cwiseMax(0.0).squaredNorm() * node.inverseMaxRadius2;
+  };
+  Pending stack[MaxPending];
+  int size = 0;
+  stack[size++] = { 0, 0.0 };
+  while (size > 0)
+  {
+    const Pending pending = stack[--size];
+    if (pending.least2 > most * most)
+    {
+      continue;
+    }
+    const Node& node = Nodes[pending.node];
+    if (node.count > 0)
+    {
+      for (int i = node.first; i < node.first + node.count; ++i)
+      {
+        const Stored& s = Segments[i];
+        const double t = std::clamp((c - s.a).dot(s.ab) * s.inverseLength2, 0.0, 1.0);
+        const double d = (s.a + t * s.ab - c).norm();
+        const double a = std::abs(s.radiusA), b = std::abs(s.radiusB);
+        const double larger = std::max(a, b);
+        if (!(larger > 0.0))
+        {
+          continue; // scores infinite or undefined everywhere: never nearest
+        }
+        const double smaller = (s.radiusA > 0.0) == (s.radiusB > 0.0) ? std::min(a, b) : 0.0;
+        if (smaller > 0.0)
+        {
+          most = std::min(most, (d + h) / smaller * (1.0 + 1e-9));
+        }
+        const double least = std::max(0.0, d - h) / larger * (1.0 - 1e-9);
+        if (least <= most)
+        {
+          out.push_back({ least * least, i });
+        }
+      }
+      continue;
+    }
+    Pending left{ node.left, least2(Nodes[node.left]) }, right{ node.right, least2(Nodes[node.right]) };
+    if (left.least2 < right.least2)
+    {
+      std::swap(left, right);
+    }
+    for (const Pending& child : { left, right })
+    {
+      if (child.least2 <= most * most)
+      {
+        stack[size++] = child;
+      }
+    }
+  }
+  const double most2 = most * most;
+  out.erase(std::remove_if(out.begin(), out.end(), [most2](const Candidate& k) { return k.leastScore2 > most2; }),
+    out.end());
+  std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) {
+    return x.leastScore2 < y.leastScore2 || (x.leastScore2 == y.leastScore2 && x.segment < y.segment);
+  });
+}
+
+void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bool(size_t)>& wanted,
+  const std::function<void(size_t, const Nearest&)>& found, double cellSize) const
+{
+  const size_t n = points.size();
+  if (Nodes.empty() || !AllRadiiFinite)
+  {
+    parallelFor(n, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i)
+      {
+        if (wanted(i))
+        {
+          found(i, nearest(points[i]));
+        }
+      }
+    });
+    return;
+  }
+  // The grid: over the wanted points' box, cells of cellSize (half the median radius by
+  // default), coarser where there would be more than two cells a point.
+  constexpr int NotWanted = -1, Alone = -2; // (Alone: a point with no cell, searched on its own)
+  HugeBuffer<int> cellOf(n);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  size_t count = 0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const bool grid = wanted(i) && points[i].allFinite();
+    cellOf[i] = grid ? 0 : NotWanted;
+    if (grid)
+    {
+      lo = lo.cwiseMin(points[i]);
+      hi = hi.cwiseMax(points[i]);
+      ++count;
+    }
+    else if (wanted(i))
+    {
+      cellOf[i] = Alone;
+    }
+  }
+  double cell = cellSize > 0.0 ? cellSize : 0.5 * MedianRadius;
+  const Vec3 extent = hi - lo;
+  if (!(cell > 0.0) || !std::isfinite(cell))
+  {
+    cell = std::max(extent.maxCoeff(), 1.0) / 64.0;
+  }
+  auto cellsOf = [&](double size) { return ((extent / size).array().floor() + 1.0).eval(); };
+  while (count > 0 && cellsOf(cell).prod() > 2.0 * static_cast<double>(count) + 64.0)
+  {
+    cell *= 1.25;
+  }
+  const Eigen::Array3d dims = count > 0 ? cellsOf(cell) : Eigen::Array3d::Ones().eval();
+  const long nx = static_cast<long>(dims[0]), ny = static_cast<long>(dims[1]), nz = static_cast<long>(dims[2]);
+  HugeBuffer<int> compact(static_cast<size_t>(nx * ny * nz));
+  std::fill(&compact[0], &compact[0] + compact.size(), -1);
+  struct Box
+  {
+    Vec3 lo, hi;
+  };
+  std::vector<Box> boxes; // of each used cell's points
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (cellOf[i] < 0)
+    {
+      continue;
+    }
+    const Eigen::Array3d at = ((points[i] - lo) / cell).array().floor();
+    const long x = std::min(static_cast<long>(at[0]), nx - 1), y = std::min(static_cast<long>(at[1]), ny - 1),
+               z = std::min(static_cast<long>(at[2]), nz - 1);
+    int& id = compact[static_cast<size_t>(x + nx * (y + ny * z))];
+    if (id < 0)
+    {
+      id = static_cast<int>(boxes.size());
+      boxes.push_back({ points[i], points[i] });
+    }
+    cellOf[i] = id;
+    boxes[id].lo = boxes[id].lo.cwiseMin(points[i]);
+    boxes[id].hi = boxes[id].hi.cwiseMax(points[i]);
+  }
+  std::vector<std::vector<Candidate>> lists(boxes.size());
+  parallelFor(boxes.size(), [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k)
+    {
+      candidates(boxes[k].lo, boxes[k].hi, lists[k]);
+    }
+  });
+  parallelFor(n, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+    {
+      if (cellOf[i] == Alone)
+      {
+        found(i, nearest(points[i]));
+      }
+      if (cellOf[i] < 0)
+      {
+        continue;
+      }
+      Nearest best;
+      double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
+      for (const Candidate& candidate : lists[cellOf[i]])
+      {
+        if (candidate.leastScore2 > bestScore2)
+        {
+          break; // nor can any after it
+        }
+        score(candidate.segment, points[i], best, bestScore2, bestDistance2);
+      }
+      best.distance = std::sqrt(bestDistance2);
+      found(i, best);
+    }
+  });
 }
 }

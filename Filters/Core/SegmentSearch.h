@@ -1,8 +1,11 @@
 #ifndef vesselmorph_SegmentSearch_h
 #define vesselmorph_SegmentSearch_h
 
+#include "SharedArray.h"
+
 #include <Eigen/Core>
 
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -42,6 +45,15 @@ public:
   explicit SegmentSearch(const std::vector<RadiusSegment>& segments);
 
   Nearest nearest(const Vec3& q) const;
+  /**
+   * The nearest segment of each of many points, the answers nearest() gives to the bit, in one
+   * sweep: the points fall into grid cells of about `cellSize` (0: from the radii), each cell
+   * lists once the segments that can win somewhere in it, by their least possible score, and
+   * each point scores those in turn until none left can beat its best. `found(i, nearest)` is
+   * called for each point i that `wanted(i)`, possibly on several threads.
+   */
+  void nearestOfEach(ArrayView<Vec3> points, const std::function<bool(size_t)>& wanted,
+    const std::function<void(size_t, const Nearest&)>& found, double cellSize = 0.0) const;
   int size() const { return static_cast<int>(Segments.size()); }
 
 private:
@@ -61,9 +73,20 @@ private:
     int index; // in the constructor's list
   };
   int build(std::vector<Stored>& segments, int begin, int end);
+  struct Candidate
+  {
+    double leastScore2; // no point of the cell scores below it
+    int segment;        // in leaf order
+  };
+  /** The segments that can be nearest somewhere in the box [lo, hi], by their least possible score. */
+  void candidates(const Vec3& lo, const Vec3& hi, std::vector<Candidate>& out) const;
+  /** Scores segment s (in leaf order) for q, keeping the best as nearest() does. */
+  void score(int s, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const;
 
   std::vector<Stored> Segments; // in leaf order
   std::vector<Node> Nodes;
+  double MedianRadius = 0.0;  // of the segments' starts
+  bool AllRadiiFinite = true; // else nearestOfEach() searches each point alone
 };
 }
 

@@ -1,7 +1,6 @@
 #include "SurfaceBinding.h"
 
 #include "HugePages.h"
-#include "Parallel.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -278,16 +277,9 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
       }
     }
   }
-  parallelFor(mesh.points.size(), [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
-    {
-      if (binding.Vertices[i].cap < 0)
-      {
-        const TreeLocation loc = tree.closestPoint(mesh.points[i]);
-        binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance };
-      }
-    }
-  });
+  tree.closestPoints(
+    mesh.points, [&](size_t i) { return binding.Vertices[i].cap < 0; },
+    [&](size_t i, const TreeLocation& loc) { binding.Vertices[i] = { loc.branch, -1, loc.s, loc.distance }; });
   return binding;
 }
 

@@ -776,8 +776,18 @@ void VesselTree::rebuildSearch()
 
 TreeLocation VesselTree::closestPoint(const Vec3& p) const
 {
+  return location(Search.nearest(p));
+}
+
+void VesselTree::closestPoints(ArrayView<Vec3> points, const std::function<bool(size_t)>& wanted,
+  const std::function<void(size_t, const TreeLocation&)>& found) const
+{
+  Search.nearestOfEach(points, wanted, [&](size_t i, const SegmentSearch::Nearest& nearest) { found(i, location(nearest)); });
+}
+
+TreeLocation VesselTree::location(const SegmentSearch::Nearest& nearest) const
+{
   TreeLocation best;
-  const SegmentSearch::Nearest nearest = Search.nearest(p);
   if (nearest.segment < 0)
   {
     return best;

@@ -113,6 +113,12 @@ public:
    * smallest d/r over every segment (ties to the lower branch, then segment).
    */
   TreeLocation closestPoint(const Vec3& p) const;
+  /**
+   * closestPoint() of each point i that `wanted(i)`, passed to `found(i, location)` (possibly on
+   * several threads): the same answers, found for all of them together, faster than one by one.
+   */
+  void closestPoints(ArrayView<Vec3> points, const std::function<bool(size_t)>& wanted,
+    const std::function<void(size_t, const TreeLocation&)>& found) const;
   /** Closest point on one branch. */
   TreeLocation closestPointOnBranch(const Vec3& p, int branch) const;
 
@@ -136,6 +142,8 @@ private:
   void finalize(const CenterlineInput& input, const TreeOptions& options);
   void rebuildSearch();
   int segmentAt(int branch, double s, double& t) const;
+  /** The tree location of a search answer. */
+  TreeLocation location(const SegmentSearch::Nearest& nearest) const;
 
   std::vector<Branch> Branches;
   std::vector<TreeNode> Nodes;

@@ -110,6 +110,57 @@ TEST(SegmentSearch, MatchesBruteForceByDistanceOverRadius)
   EXPECT_EQ(SegmentSearch().nearest(Vec3::Zero()).segment, -1);
 }
 
+TEST(SegmentSearch, AllPointsAtOnceGiveEachPointsAnswer)
+{
+  // Points around a random polyline with radii from 0.1 to 2 (a segment of zero radius among
+  // them), some unwanted, one not finite: every wanted point gets nearest()'s answer to the bit,
+  // once, with cells of the default size, smaller and larger; then with a radius that is not finite.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1), radius(0.1, 2.0);
+  std::vector<RadiusSegment> segments;
+  Vec3 at = Vec3::Zero();
+  for (int i = 0; i < 400; ++i)
+  {
+    const Vec3 next = at + 0.3 * Vec3(u(rng), u(rng), u(rng));
+    segments.push_back({ at, next, radius(rng), radius(rng) });
+    at = next;
+  }
+  segments[17].radiusA = segments[17].radiusB = 0.0;
+  std::vector<Vec3> points;
+  for (int i = 0; i < 20000; ++i)
+  {
+    const auto& s = segments[i % segments.size()];
+    points.push_back(s.a + 0.5 * (s.b - s.a) + (i % 3 + 0.5) * s.radiusA * Vec3(u(rng), u(rng), u(rng)));
+  }
+  points[123] = Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+  auto check = [&](const SegmentSearch& search, double cellSize) {
+    std::vector<int> calls(points.size(), 0);
+    std::vector<SegmentSearch::Nearest> answers(points.size());
+    search.nearestOfEach(
+      points, [](size_t i) { return i % 7 != 3; },
+      [&](size_t i, const SegmentSearch::Nearest& nearest) { ++calls[i], answers[i] = nearest; }, cellSize);
+    int differ = 0;
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      ASSERT_EQ(calls[i], i % 7 != 3 ? 1 : 0) << i;
+      const auto alone = search.nearest(points[i]);
+      if (calls[i] && (answers[i].segment != alone.segment || answers[i].t != alone.t ||
+                        !(answers[i].distance == alone.distance || std::isnan(alone.distance))))
+      {
+        ++differ;
+      }
+    }
+    EXPECT_EQ(differ, 0) << "cells of " << cellSize;
+  };
+  const SegmentSearch search(segments);
+  for (const double cellSize : { 0.0, 0.01, 0.2, 5.0 })
+  {
+    check(search, cellSize);
+  }
+  segments[40].radiusB = std::numeric_limits<double>::infinity();
+  check(SegmentSearch(segments), 0.0);
+}
+
 TEST(VesselTree, StraightTubeIsOneBranch)
 {
   VesselParameters p;
