@@ -145,20 +145,30 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
       face->second.vector += n;
       face->second.area += n.norm();
     }
+    std::map<int, std::vector<int>> screened; // by face id: the triangles, gathered in one pass
     for (const auto& [faceId, sum] : sums)
     {
-      if (!(sum.vector.norm() > 0.5 * sum.area))
+      if (sum.vector.norm() > 0.5 * sum.area)
       {
-        continue;
+        screened[faceId];
       }
-      std::vector<int> triangles;
-      for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    }
+    auto gathering = screened.end();
+    int gatheringId = 0;
+    for (size_t t = 0; t < mesh.triangles.size() && !screened.empty(); ++t)
+    {
+      if (t == 0 || mesh.faceIds[t] != gatheringId)
       {
-        if (mesh.faceIds[t] == faceId)
-        {
-          triangles.push_back(static_cast<int>(t));
-        }
+        gatheringId = mesh.faceIds[t];
+        gathering = screened.find(gatheringId);
       }
+      if (gathering != screened.end())
+      {
+        gathering->second.push_back(static_cast<int>(t));
+      }
+    }
+    for (auto& [faceId, triangles] : screened)
+    {
       const PlaneFit fit = fitPlane(mesh, triangles);
       const End* end = nearestEnd(ends, fit.center);
       if (!end || !isPlanar(fit) || std::abs(fit.normal.dot(end->outward)) < 0.5)
@@ -175,30 +185,60 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
     }
     return caps;
   }
-  // No face ids: grow the region of triangles facing along each end's tangent, near its axis.
-  for (const auto& end : ends)
+  // No face ids: grow the region of triangles facing along each end's tangent, near its axis
+  // (within 1.5 radii of it and 2 along it: within 2.5 radii of the end). The triangles are
+  // visited once, each tried against the ends within reach along x (sorted by it).
+  std::vector<std::vector<int>> candidatesOf(ends.size());
+  std::vector<int> seeds(ends.size(), -1);
+  std::vector<double> seedRadial(ends.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> byX;
+  double reach = 0.0;
+  for (size_t e = 0; e < ends.size(); ++e)
   {
-    std::vector<int> candidates;
-    int seed = -1;
-    double seedAxial = std::numeric_limits<double>::infinity();
-    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (ends[e].radius > 0.0 && std::isfinite(ends[e].radius))
     {
-      const auto& tri = mesh.triangles[t];
-      const Vec3 c = (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0;
+      byX.push_back(static_cast<int>(e));
+      reach = std::max(reach, 2.5 * (1.0 + 1e-9) * ends[e].radius);
+    }
+  }
+  std::sort(byX.begin(), byX.end(), [&](int a, int b) { return ends[a].position.x() < ends[b].position.x(); });
+  std::vector<double> xs;
+  for (int e : byX)
+  {
+    xs.push_back(ends[e].position.x());
+  }
+  for (size_t t = 0; t < mesh.triangles.size() && !byX.empty(); ++t)
+  {
+    const auto& tri = mesh.triangles[t];
+    const Vec3 c = (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0;
+    for (size_t k = std::lower_bound(xs.begin(), xs.end(), c.x() - reach) - xs.begin();
+         k < xs.size() && xs[k] <= c.x() + reach; ++k)
+    {
+      const End& end = ends[byX[k]];
       const Vec3 d = c - end.position;
+      if (!(d.squaredNorm() < 6.25 * (1.0 + 1e-9) * end.radius * end.radius))
+      {
+        continue;
+      }
       const double axial = d.dot(end.outward);
       const double radial = (d - axial * end.outward).norm();
       if (radial < 1.5 * end.radius && std::abs(axial) < 2.0 * end.radius &&
         std::abs(triangleNormal(mesh, static_cast<int>(t)).dot(end.outward)) > 0.95)
       {
-        candidates.push_back(static_cast<int>(t));
-        if (radial < seedAxial)
+        candidatesOf[byX[k]].push_back(static_cast<int>(t));
+        if (radial < seedRadial[byX[k]])
         {
-          seedAxial = radial;
-          seed = static_cast<int>(t);
+          seedRadial[byX[k]] = radial;
+          seeds[byX[k]] = static_cast<int>(t);
         }
       }
     }
+  }
+  for (size_t e = 0; e < ends.size(); ++e)
+  {
+    const End& end = ends[e];
+    const std::vector<int>& candidates = candidatesOf[e];
+    const int seed = seeds[e];
     if (seed < 0)
     {
       continue;
