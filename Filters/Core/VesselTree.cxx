@@ -274,24 +274,62 @@ private:
     return chains;
   }
 
+  /** The closest point of the branches built so far (ties to the lower branch, then segment). */
   Hit closest(const Vec3& p) const
   {
     Hit best;
-    for (size_t b = 0; b < Branches.size(); ++b)
+    for (const Block& block : blocks())
     {
-      const auto& pts = Branches[b].points;
-      for (size_t i = 0; i + 1 < pts.size(); ++i)
+      // (A margin for the roundings: a block is skipped only when far beyond the best.)
+      if ((block.lo - p).cwiseMax(p - block.hi).cwiseMax(0.0).squaredNorm() > best.distance * (1.0 + 1e-9))
+      {
+        continue;
+      }
+      const auto& pts = Branches[block.branch].points;
+      for (int i = block.first; i < block.end; ++i)
       {
         double t;
         const double d2 = segmentDistance2(pts[i], pts[i + 1], p, t);
         if (d2 < best.distance)
         {
-          best = { static_cast<int>(b), static_cast<int>(i), t, d2, pts[i] + t * (pts[i + 1] - pts[i]) };
+          best = { block.branch, i, t, d2, pts[i] + t * (pts[i + 1] - pts[i]) };
         }
       }
     }
     best.distance = std::sqrt(best.distance);
     return best;
+  }
+
+  /** Runs of consecutive segments of a branch, in branch and segment order, with their box. */
+  struct Block
+  {
+    Vec3 lo, hi;
+    int branch, first, end; // segments [first, end)
+  };
+  const std::vector<Block>& blocks() const
+  {
+    constexpr int Run = 16;
+    if (BlocksStale)
+    {
+      Blocks.clear();
+      for (size_t b = 0; b < Branches.size(); ++b)
+      {
+        const auto& pts = Branches[b].points;
+        for (int first = 0; first + 1 < static_cast<int>(pts.size()); first += Run)
+        {
+          Block block{ pts[first], pts[first], static_cast<int>(b), first,
+            std::min(first + Run, static_cast<int>(pts.size()) - 1) };
+          for (int i = first + 1; i <= block.end; ++i)
+          {
+            block.lo = block.lo.cwiseMin(pts[i]);
+            block.hi = block.hi.cwiseMax(pts[i]);
+          }
+          Blocks.push_back(block);
+        }
+      }
+      BlocksStale = false;
+    }
+    return Blocks;
   }
 
   int addNode(const Vec3& position)
@@ -332,6 +370,7 @@ private:
     std::replace(endBranches.begin(), endBranches.end(), hit.branch, tailId);
     Nodes[node].branches = { hit.branch, tailId };
     Branches.push_back(std::move(tail)); // invalidates 'branch'
+    BlocksStale = true;
     return node;
   }
 
@@ -346,6 +385,7 @@ private:
     Nodes[startNode].branches.push_back(id);
     Nodes[endNode].branches.push_back(id);
     Branches.push_back(std::move(branch));
+    BlocksStale = true;
   }
 
   void merge(const std::vector<std::int64_t>& chain)
@@ -527,6 +567,8 @@ private:
   double DefaultTolerance = 0.0;
   std::vector<Branch> Branches;
   std::vector<TreeNode> Nodes;
+  mutable std::vector<Block> Blocks; // closest()'s, rebuilt after the branches change
+  mutable bool BlocksStale = true;
 };
 
 void validate(const CenterlineInput& input)
