@@ -13,7 +13,7 @@ vtkStandardNewMacro(vtkAneurysmFilter);
 struct vtkAneurysmWall
 {
   unsigned long Generation = 0;
-  std::vector<vesselmorph::Vec3> OutwardNormals;
+  vesselmorph::HugeVector<vesselmorph::Vec3> OutwardNormals;
 };
 
 vtkAneurysmFilter::vtkAneurysmFilter() = default;

@@ -45,10 +45,10 @@ std::shared_ptr<const void> keepAlive(vtkObjectBase* object)
 }
 }
 
-std::vector<Vec3> toVectors(vtkDataArray* array)
+HugeVector<Vec3> toVectors(vtkDataArray* array)
 {
   const vtkIdType n = array->GetNumberOfTuples();
-  std::vector<Vec3> values(n);
+  HugeVector<Vec3> values(n);
   if (n == 0)
   {
     return values;

@@ -29,7 +29,7 @@ namespace vesselmorph
 void useVtkSMPTools();
 
 /** The tuples of a 3-component array as vectors (fast for double and float arrays). */
-std::vector<Vec3> toVectors(vtkDataArray* array);
+HugeVector<Vec3> toVectors(vtkDataArray* array);
 
 /**
  * Writes value(i) into tuple i of a 3-component array, for every tuple, in parallel (directly

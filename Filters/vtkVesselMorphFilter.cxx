@@ -67,7 +67,7 @@ vtkDataArray* cellNormalsArray(vtkPolyData* surface)
  * (from turnedTriangles).
  */
 void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  vesselmorph::ArrayView<Eigen::Vector3d> points, const std::vector<Eigen::Vector3d>& triangleNormals,
+  vesselmorph::ArrayView<Eigen::Vector3d> points, vesselmorph::ArrayView<Eigen::Vector3d> triangleNormals,
   const vesselmorph::Pieces& pieces)
 {
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
@@ -439,7 +439,7 @@ int vtkVesselMorphFilter::RequestData(
     vtkVesselMorphResult result;
     result.Points = std::move(this->Model->PointStorage); // the last update's memory, already resident
     this->MorphSurface(model, result);
-    const std::vector<Eigen::Vector3d>& points = result.Points;
+    const vesselmorph::HugeVector<Eigen::Vector3d>& points = result.Points;
     this->UpdateProgress(0.7);
     if (this->CheckAbort())
     {

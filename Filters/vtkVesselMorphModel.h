@@ -35,10 +35,10 @@ struct vtkVesselMorphModel
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
   /** For a surface of triangles with cell normals: the rest shape's and the last update's (memory reused). */
-  std::vector<vesselmorph::Vec3> RestTriangleNormals;
-  std::vector<vesselmorph::Vec3> TriangleNormals;
+  vesselmorph::HugeVector<vesselmorph::Vec3> RestTriangleNormals;
+  vesselmorph::HugeVector<vesselmorph::Vec3> TriangleNormals;
   /** The last update's morphed points, whose memory (already resident) the next one reuses. */
-  std::vector<vesselmorph::Vec3> PointStorage;
+  vesselmorph::HugeVector<vesselmorph::Vec3> PointStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */
   unsigned long Generation = 0;
 };
@@ -58,7 +58,7 @@ struct vtkVesselMorphResult
     IN_REGION = 3 // inside the tool's region of influence
   };
 
-  std::vector<vesselmorph::Vec3> Points;
+  vesselmorph::HugeVector<vesselmorph::Vec3> Points;
   std::vector<vesselmorph::Vec3> CenterlinePoints;
   std::vector<Eigen::Matrix3d> CenterlineRotations;
   /** Where the control points end (empty: where they were). */

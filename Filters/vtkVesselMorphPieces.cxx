@@ -93,7 +93,7 @@ void vtkVesselMorphPieces::max(std::vector<double>& values) const
   this->reduce(values, vtkCommunicator::MAX_OP);
 }
 
-void vtkVesselMorphPieces::sumShared(std::vector<Eigen::Vector3d>& values) const
+void vtkVesselMorphPieces::sumShared(vesselmorph::HugeVector<Eigen::Vector3d>& values) const
 {
   std::vector<double> mine;
   mine.reserve(3 * this->Border.size());

@@ -29,7 +29,7 @@ public:
   void sum(std::vector<double>& values) const override;
   void min(std::vector<double>& values) const override;
   void max(std::vector<double>& values) const override;
-  void sumShared(std::vector<Eigen::Vector3d>& values) const override;
+  void sumShared(vesselmorph::HugeVector<Eigen::Vector3d>& values) const override;
   bool split() const override { return true; }
 
   /** Whether the flag is set on any process. */

@@ -50,32 +50,44 @@ private:
 };
 
 /**
- * Resizes `values` to n elements, all of them `value` (`keep`: only the new ones), memory
- * allocated for them advised as above before it is written (for large arrays).
+ * Memory for `bytes`: from 1 MiB on, on a 2 MiB boundary and in whole 2 MiB, advised as above
+ * (all of it can be huge pages); less from operator new. Released by releaseHuge with the
+ * same size.
+ */
+void* allocateHuge(std::size_t bytes);
+void releaseHuge(void* data, std::size_t bytes) noexcept;
+
+/** @brief The allocator of HugeVector: allocateHuge and releaseHuge. */
+template <class T>
+struct HugeAllocator
+{
+  using value_type = T;
+  HugeAllocator() = default;
+  template <class U>
+  HugeAllocator(const HugeAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(std::size_t n) { return static_cast<T*>(allocateHuge(n * sizeof(T))); }
+  void deallocate(T* data, std::size_t n) noexcept { releaseHuge(data, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const HugeAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const HugeAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+
+/**
+ * @brief A std::vector whose large buffers are huge pages: for arrays of one element a vertex
+ * or triangle, which a first run writes fresh (a megabyte of 4 KiB pages costs ~3 ms on a
+ * virtual machine, of huge pages ~0.1 ms).
  */
 template <class T>
-void resizeHuge(std::vector<T>& values, std::size_t n, const T& value = T(), bool keep = false)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T> larger;
-    larger.reserve(n);
-    adviseHugePages(larger.data(), n * sizeof(T));
-    if (keep)
-    {
-      larger.assign(values.begin(), values.end());
-    }
-    values.swap(larger);
-  }
-  if (keep)
-  {
-    values.resize(n, value);
-  }
-  else
-  {
-    values.assign(n, value);
-  }
-}
+using HugeVector = std::vector<T, HugeAllocator<T>>;
 }
 
 #endif

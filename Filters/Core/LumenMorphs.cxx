@@ -113,13 +113,13 @@ double stenosisScale(double u, const StenosisParameters& p)
   return 1.0 - (1.0 - centre) * g;
 }
 
-std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
-  const SurfaceMesh& mesh, const StenosisParameters& p, std::vector<Vec3> storage)
+HugeVector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
+  const SurfaceMesh& mesh, const StenosisParameters& p, HugeVector<Vec3> storage)
 {
   validate(p);
   const TreeDistance along(tree, p.center);
-  std::vector<Vec3> points = std::move(storage);
-  resizeHuge(points, mesh.points.size(), Vec3(Vec3::Zero()), true); // every point is written in the parallel loop
+  HugeVector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size()); // every point is written in the parallel loop
   const auto& vertices = binding.vertices();
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -163,11 +163,10 @@ void validate(const AneurysmParameters& p)
   }
 }
 
-std::vector<Vec3> vertexNormals(
+HugeVector<Vec3> vertexNormals(
   ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
 {
-  std::vector<Vec3> normals;
-  resizeHuge(normals, points.size(), Vec3(Vec3::Zero()));
+  HugeVector<Vec3> normals(points.size(), Vec3::Zero());
   for (const auto& tri : triangles)
   {
     // The cross product's length is twice the area: an area-weighted sum.
@@ -181,7 +180,7 @@ std::vector<Vec3> vertexNormals(
   for (int round = 0; round < smoothing; ++round)
   {
     // Sums over the triangles around each vertex, completed across pieces, then added.
-    std::vector<Vec3> ring(normals.size(), Vec3::Zero());
+    HugeVector<Vec3> ring(normals.size(), Vec3::Zero());
     for (const auto& tri : triangles)
     {
       for (int k = 0; k < 3; ++k)
@@ -203,7 +202,7 @@ std::vector<Vec3> vertexNormals(
   return normals;
 }
 
-std::vector<Vec3> outwardWallNormals(
+HugeVector<Vec3> outwardWallNormals(
   const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh, const Pieces& pieces)
 {
   auto normals = vertexNormals(mesh.points, mesh.triangles, 2, pieces);
@@ -228,9 +227,8 @@ std::vector<Vec3> outwardWallNormals(
   return normals;
 }
 
-std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces,
-  std::vector<Vec3> storage)
+HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
+  ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, const Pieces& pieces, HugeVector<Vec3> storage)
 {
   validate(p);
   const auto& vertices = binding.vertices();
@@ -258,8 +256,8 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
     throw InputError(msg.str());
   }
   const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
-  std::vector<Vec3> points = std::move(storage);
-  resizeHuge(points, mesh.points.size(), Vec3(Vec3::Zero()), true); // every point is written in the parallel loop
+  HugeVector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size()); // every point is written in the parallel loop
   const double radius2 = p.radius * p.radius;
   parallelFor(points.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
@@ -277,18 +275,16 @@ std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh
   return points;
 }
 
-std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
+HugeVector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 {
-  std::vector<char> vertices;
-  resizeHuge(vertices, mesh.points.size());
+  HugeVector<char> vertices(mesh.points.size());
   parallelFor(vertices.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
       vertices[i] = after[i] != mesh.points[i];
     }
   });
-  std::vector<char> triangles;
-  resizeHuge(triangles, mesh.triangles.size());
+  HugeVector<char> triangles(mesh.triangles.size());
   parallelFor(triangles.size(), [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t)
     {
@@ -299,10 +295,9 @@ std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
   return triangles;
 }
 
-std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)
+HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)
 {
-  std::vector<Vec3> normals;
-  resizeHuge(normals, triangles.size(), Vec3(Vec3::Zero()), true);
+  HugeVector<Vec3> normals(triangles.size());
   parallelFor(triangles.size(), [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t)
     {
@@ -313,12 +308,12 @@ std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tr
   return normals;
 }
 
-int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
-  std::vector<Vec3>* normals, const std::vector<Vec3>* restNormals)
+int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, ArrayView<char> moved,
+  HugeVector<Vec3>* normals, const HugeVector<Vec3>* restNormals)
 {
   if (normals)
   {
-    resizeHuge(*normals, mesh.triangles.size(), Vec3(Vec3::Zero()), true); // every one is written below
+    normals->resize(mesh.triangles.size()); // every one is written below
   }
   std::atomic<int> turned{ 0 };
   parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
@@ -892,7 +887,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     auto& start = Branches[b].bucketStart;
     std::partial_sum(start.begin(), start.end(), start.begin());
     next[b].assign(start.begin(), start.end() - 1);
-    resizeHuge(Branches[b].triangles, start.back());
+    Branches[b].triangles.resize(start.back());
   }
   forEachBranch([&](int t, int b, double begin, double) { Branches[b].triangles[next[b][bucket(b, begin)]++] = t; });
 }

@@ -64,8 +64,8 @@ void validate(const StenosisParameters& p);
  * New wall positions: each wall vertex moves toward its centerline projection. Caps stay.
  * `storage`: a vector whose memory the result reuses (an earlier result), or none.
  */
-std::vector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
-  const SurfaceMesh& mesh, const StenosisParameters& p, std::vector<Vec3> storage = {});
+HugeVector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
+  const SurfaceMesh& mesh, const StenosisParameters& p, HugeVector<Vec3> storage = {});
 
 /** @brief An aneurysm: sphere of influence (centre, radius R), falloff exponent, height. */
 struct AneurysmParameters
@@ -83,7 +83,7 @@ void validate(const AneurysmParameters& p);
  * away from the centerline (surfaces from some tools are oriented inward): what an aneurysm
  * moves vertices along, computed once per surface.
  */
-std::vector<Vec3> outwardWallNormals(const VesselTree& tree, const SurfaceBinding& binding,
+HugeVector<Vec3> outwardWallNormals(const VesselTree& tree, const SurfaceBinding& binding,
   const SurfaceMesh& mesh, const Pieces& pieces = Pieces());
 
 /**
@@ -91,19 +91,19 @@ std::vector<Vec3> outwardWallNormals(const VesselTree& tree, const SurfaceBindin
  * (from outwardWallNormals) by height * w / w_max with w = (1 - |x - c| / R)^lambda, w_max the
  * weight of the wall vertex nearest the centre. Caps stay. `storage` as for applyStenosis.
  */
-std::vector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  const std::vector<Vec3>& outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces(),
-  std::vector<Vec3> storage = {});
+HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
+  ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces(),
+  HugeVector<Vec3> storage = {});
 
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
-std::vector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
+HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
 
 /** Per triangle, 1 when a vertex of it is at a new place in `after`, else 0. */
-std::vector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
+HugeVector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
 
 /** The unit normal of each triangle at `points` (zero for a degenerate one). */
-std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);
+HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);
 
 /**
  * How many of the triangles `moved` (from movedTriangles) turned over at `after`: their normal
@@ -111,8 +111,8 @@ std::vector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tr
  * receives, in the same pass, every triangle's unit normal at `after`: computed for the moved
  * ones, taken from `restNormals` (triangleNormals of the rest shape, then required) for the others.
  */
-int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, const std::vector<char>& moved,
-  std::vector<Vec3>* normals = nullptr, const std::vector<Vec3>* restNormals = nullptr);
+int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, ArrayView<char> moved,
+  HugeVector<Vec3>* normals = nullptr, const HugeVector<Vec3>* restNormals = nullptr);
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,
@@ -147,13 +147,13 @@ private:
   const SurfaceMesh& Mesh;
   struct BranchBuckets
   {
-    std::vector<int> triangles;      // by bucket of the span's begin, then by index
+    HugeVector<int> triangles;       // by bucket of the span's begin, then by index
     std::vector<size_t> bucketStart; // triangles of bucket k: [bucketStart[k], bucketStart[k + 1])
     double inverseBucketWidth = 1.0;
     double widest = 0.0; // the longest span
   };
   std::vector<BranchBuckets> Branches;
-  std::vector<std::array<int, 3>> Neighbours;
+  HugeVector<std::array<int, 3>> Neighbours;
 };
 
 template <class Accept>

@@ -46,10 +46,9 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles)
   return report;
 }
 
-std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices)
+HugeVector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices)
 {
-  std::vector<std::array<int, 3>> across;
-  resizeHuge(across, triangles.size(), { -1, -1, -1 });
+  HugeVector<std::array<int, 3>> across(triangles.size(), { -1, -1, -1 });
   // Half-edges grouped by their smaller vertex, each with its larger one: the two sides of an
   // edge meet in the group.
   struct HalfEdge

@@ -28,7 +28,7 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles);
  * and non-manifold edges. Linear time (a counting sort of the edges by their smaller vertex);
  * for fewer than 2^32 vertices and 2^32 / 3 triangles.
  */
-std::vector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices);
+HugeVector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices);
 
 /** Signed volume enclosed by a closed triangle mesh (positive for outward orientation). */
 double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles);

@@ -1,6 +1,8 @@
 #ifndef vesselmorph_Pieces_h
 #define vesselmorph_Pieces_h
 
+#include "HugePages.h"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -29,7 +31,7 @@ public:
    * At each vertex this piece shares with others, replaces the per-vertex value by its sum
    * over every piece holding the vertex (the same sum, in the same order, on each of them).
    */
-  virtual void sumShared(std::vector<Eigen::Vector3d>&) const {}
+  virtual void sumShared(HugeVector<Eigen::Vector3d>&) const {}
   /** Whether the surface is split into more than one piece. */
   virtual bool split() const { return false; }
 };

@@ -1,6 +1,8 @@
 #ifndef vesselmorph_SharedArray_h
 #define vesselmorph_SharedArray_h
 
+#include "HugePages.h"
+
 #include <cstddef>
 #include <initializer_list>
 #include <memory>
@@ -20,7 +22,8 @@ public:
     , Size(size)
   {
   }
-  ArrayView(const std::vector<T>& values)
+  template <class Allocator>
+  ArrayView(const std::vector<T, Allocator>& values)
     : Data(values.data())
     , Size(values.size())
   {
@@ -49,8 +52,13 @@ class SharedArray : public ArrayView<T>
 {
 public:
   SharedArray() = default;
-  SharedArray(std::vector<T> values)
+  SharedArray(HugeVector<T> values)
     : Owned(std::move(values))
+  {
+    point();
+  }
+  SharedArray(const std::vector<T>& values)
+    : Owned(values.begin(), values.end())
   {
     point();
   }
@@ -118,7 +126,7 @@ public:
   void clear() { own().clear(), point(); }
 
 private:
-  std::vector<T>& own()
+  HugeVector<T>& own()
   {
     if (Keeper)
     {
@@ -136,7 +144,7 @@ private:
 
   using ArrayView<T>::Data;
   using ArrayView<T>::Size;
-  std::vector<T> Owned;
+  HugeVector<T> Owned;
   std::shared_ptr<const void> Keeper; // set while borrowing
 };
 }

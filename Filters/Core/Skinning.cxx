@@ -19,9 +19,9 @@ VertexWeights skinningWeights(const VesselTree& tree,
   const auto& vertices = binding.vertices();
   VertexWeights result;
   result.stride = std::max(1, bonesPerVertex);
-  resizeHuge(result.counts, points.size());
-  resizeHuge(result.bones, points.size() * result.stride);
-  resizeHuge(result.weights, points.size() * result.stride);
+  result.counts.resize(points.size());
+  result.bones.resize(points.size() * result.stride);
+  result.weights.resize(points.size() * result.stride);
   parallelFor(points.size(),
     [&](size_t begin, size_t end)
     {
@@ -101,11 +101,11 @@ DualQuaternion toDualQuaternion(const BoneTransform& bone)
 }
 }
 
-std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
-  const std::vector<BoneTransform>& bones, SkinningMethod method, std::vector<Eigen::Vector3d> storage)
+HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
+  const std::vector<BoneTransform>& bones, SkinningMethod method, HugeVector<Eigen::Vector3d> storage)
 {
-  std::vector<Eigen::Vector3d> result = std::move(storage);
-  resizeHuge(result, points.size(), Eigen::Vector3d(Eigen::Vector3d::Zero()), true); // every point is written below
+  HugeVector<Eigen::Vector3d> result = std::move(storage);
+  result.resize(points.size()); // every point is written below
   if (method == SkinningMethod::LinearBlend)
   {
     parallelFor(points.size(),

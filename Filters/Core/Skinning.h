@@ -27,9 +27,9 @@ struct BoneTransform
 struct VertexWeights
 {
   int stride = 0;
-  std::vector<std::uint8_t> counts; // bones of each vertex
-  std::vector<int> bones;           // stride per vertex
-  std::vector<double> weights;      // stride per vertex
+  HugeVector<std::uint8_t> counts; // bones of each vertex
+  HugeVector<int> bones;           // stride per vertex
+  HugeVector<double> weights;      // stride per vertex
   size_t size() const { return counts.size(); }
   int count(size_t vertex) const { return counts[vertex]; }
   int bone(size_t vertex, int k) const { return bones[vertex * stride + k]; }
@@ -57,8 +57,8 @@ VertexWeights skinningWeights(const VesselTree& tree, const SurfaceBinding& bind
  * New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008).
  * `storage`: a vector whose memory the result reuses (an earlier result), or none.
  */
-std::vector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
-  const std::vector<BoneTransform>& bones, SkinningMethod method, std::vector<Eigen::Vector3d> storage = {});
+HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
+  const std::vector<BoneTransform>& bones, SkinningMethod method, HugeVector<Eigen::Vector3d> storage = {});
 }
 
 #endif

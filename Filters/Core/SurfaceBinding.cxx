@@ -296,7 +296,7 @@ SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& m
 {
   SurfaceBinding binding;
   binding.Caps = detectCaps(tree, mesh);
-  resizeHuge(binding.Vertices, mesh.points.size());
+  binding.Vertices.resize(mesh.points.size());
   // Cap vertices (rim included) go to the end their cap closes; only the others are searched for.
   for (size_t c = 0; c < binding.Caps.size(); ++c)
   {

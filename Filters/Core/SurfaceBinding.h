@@ -53,7 +53,7 @@ class SurfaceBinding
 public:
   static SurfaceBinding bind(const VesselTree& tree, const SurfaceMesh& mesh);
 
-  const std::vector<VertexBinding>& vertices() const { return Vertices; }
+  const HugeVector<VertexBinding>& vertices() const { return Vertices; }
   const std::vector<Cap>& caps() const { return Caps; }
 
   /**
@@ -70,7 +70,7 @@ public:
   double checkFit(const VesselTree& tree) const;
 
 private:
-  std::vector<VertexBinding> Vertices;
+  HugeVector<VertexBinding> Vertices;
   std::vector<Cap> Caps;
 };
 

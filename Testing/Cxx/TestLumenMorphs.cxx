@@ -121,7 +121,7 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
     const auto moved = movedTriangles(t.mesh, after);
     EXPECT_EQ(turnedTriangles(t.mesh, after, moved), 0);
-    std::vector<char> expected(t.mesh.triangles.size(), 0); // every triangle with a vertex of the narrowed part
+    HugeVector<char> expected(t.mesh.triangles.size(), 0); // every triangle with a vertex of the narrowed part
     for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
     {
       const auto& tri = t.mesh.triangles[k];
@@ -216,7 +216,7 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
   }
   const auto rest = triangleNormals(t.mesh.points, t.mesh.triangles);
   const auto moved = movedTriangles(t.mesh, after);
-  std::vector<Vec3> normals;
+  HugeVector<Vec3> normals;
   const int counted = turnedTriangles(t.mesh, after, moved, &normals, &rest);
   int turned = 0;
   for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
@@ -293,15 +293,15 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
       waved[i] += (ringSpacing / 3.0) * std::sin(3.0 * angle) * t.tree.tangent(v.branch, v.s);
     }
   }
-  const std::vector<Vec3> aneurysm = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
-  const std::vector<Vec3> stenosis = applyStenosis(t.tree, t.binding, t.mesh, st);
-  for (const std::vector<Vec3>* after :
-    { &aneurysm, &stenosis, static_cast<const std::vector<Vec3>*>(&shifted), static_cast<const std::vector<Vec3>*>(&waved) })
+  const HugeVector<Vec3> aneurysm = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
+  const HugeVector<Vec3> stenosis = applyStenosis(t.tree, t.binding, t.mesh, st);
+  for (const ArrayView<Vec3> after : { ArrayView<Vec3>(aneurysm), ArrayView<Vec3>(stenosis), ArrayView<Vec3>(shifted),
+         ArrayView<Vec3>(waved) })
   {
     SectionMonitor whole(t.tree, t.binding, t.mesh, where);
-    const auto walked = whole.changes(*after);
+    const auto walked = whole.changes(after);
     SectionMonitor piece(t.tree, t.binding, t.mesh, where);
-    const auto spanning = piece.changes(*after, SplitPieces());
+    const auto spanning = piece.changes(after, SplitPieces());
     int changed = 0;
     for (size_t k = 0; k < where.size(); ++k)
     {
@@ -312,13 +312,13 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
     // The whole surface found every section without a scan of the spanning triangles.
     const auto counts = whole.lastCounts();
     EXPECT_EQ(counts.spanning, 0u);
-    if (after == &shifted)
+    if (after.data() == shifted.data())
     {
       // Planes less than a third of a ring spacing ahead of a ring have vertices moved across.
       EXPECT_GT(counts.walked, where.size() / 4);
       EXPECT_EQ(counts.walked + counts.followed, where.size());
     }
-    else if (after == &waved)
+    else if (after.data() == waved.data())
     {
       // Every plane has some vertices moved across: the rest cut is followed round with detours.
       EXPECT_EQ(counts.followed, where.size());

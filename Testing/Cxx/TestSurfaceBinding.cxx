@@ -145,15 +145,19 @@ TEST(HugePages, BuffersStartOnA2MiBBoundaryAndHoldTheirValues)
     }
     EXPECT_EQ(sum, 3 * (static_cast<std::uint64_t>(n) * (n - 1) / 2) + n);
   }
-  // Vectors keep their capacity and contents; advice on odd ranges is harmless.
-  std::vector<double> values{ 1.0, 2.0 };
-  resizeHuge(values, 1 << 20, 2.5, true); // (keeps the first two)
-  EXPECT_EQ(values.size(), size_t(1) << 20);
+  // Huge vectors: from a megabyte on on a 2 MiB boundary, growing and shrinking with their
+  // contents; advice on odd ranges is harmless.
+  HugeVector<double> values{ 1.0, 2.0 };
+  values.resize(1 << 20, 2.5); // 8 MiB
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(values.data()) % (std::uintptr_t(1) << 21), 0u);
   EXPECT_EQ(values[0], 1.0);
   EXPECT_EQ(values[1], 2.0);
   EXPECT_EQ(std::count(values.begin(), values.end(), 2.5), (1 << 20) - 2);
-  resizeHuge(values, 10, -1.0);
-  EXPECT_EQ(values, std::vector<double>(10, -1.0));
+  values.resize(10);
+  values.shrink_to_fit(); // (back to operator new)
+  EXPECT_EQ(std::count(values.begin(), values.end(), 2.5), 8);
+  HugeVector<double> copy = values;
+  EXPECT_EQ(copy, values);
   adviseHugePages(values.data() + 1, 100);
   adviseHugePages(nullptr, 1 << 22);
 }
