@@ -265,24 +265,24 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
   size_t count = 0;
   for (size_t i = 0; i < n; ++i)
   {
-    const bool grid = wanted(i) && points[i].allFinite();
-    cellOf[i] = grid ? 0 : NotWanted;
-    if (grid)
+    cellOf[i] = !wanted(i) ? NotWanted : points[i].allFinite() ? 0 : Alone;
+    if (cellOf[i] == 0)
     {
       lo = lo.cwiseMin(points[i]);
       hi = hi.cwiseMax(points[i]);
       ++count;
     }
-    else if (wanted(i))
-    {
-      cellOf[i] = Alone;
-    }
+  }
+  const Vec3 extent = hi - lo;
+  if (count > 0 && !extent.allFinite())
+  {
+    std::replace(&cellOf[0], &cellOf[0] + n, 0, Alone); // (a box too large for a grid: each on its own)
+    count = 0;
   }
   double cell = cellSize > 0.0 ? cellSize : 0.5 * MedianRadius;
-  const Vec3 extent = hi - lo;
   if (!(cell > 0.0) || !std::isfinite(cell))
   {
-    cell = std::max(extent.maxCoeff(), 1.0) / 64.0;
+    cell = std::max(count > 0 ? extent.maxCoeff() : 0.0, 1.0) / 64.0;
   }
   auto cellsOf = [&](double size) { return ((extent / size).array().floor() + 1.0).eval(); };
   while (count > 0 && cellsOf(cell).prod() > 2.0 * static_cast<double>(count) + 64.0)

@@ -157,6 +157,8 @@ TEST(SegmentSearch, AllPointsAtOnceGiveEachPointsAnswer)
   {
     check(search, cellSize);
   }
+  points[7] = Vec3(1e308, -1e308, 0.0); // (the points' box overflows: no grid)
+  check(search, 0.0);
   segments[40].radiusB = std::numeric_limits<double>::infinity();
   check(SegmentSearch(segments), 0.0);
 }
