@@ -980,12 +980,14 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   const auto& vertices = Binding.vertices();
   const size_t branches = Tree.branches().size();
   std::vector<double> movedFirst(branches, Infinity), movedLast(branches, -Infinity);
+  HugeVector<char> moved(vertices.size());
   std::mutex merging;
   parallelFor(vertices.size(), [&](size_t begin, size_t end) {
     std::vector<double> first(branches, Infinity), last(branches, -Infinity);
     for (size_t i = begin; i < end; ++i)
     {
-      if (vertices[i].branch >= 0 && after[i] != Mesh.points[i])
+      moved[i] = after[i] != Mesh.points[i];
+      if (vertices[i].branch >= 0 && moved[i])
       {
         first[vertices[i].branch] = std::min(first[vertices[i].branch], vertices[i].s);
         last[vertices[i].branch] = std::max(last[vertices[i].branch], vertices[i].s);
@@ -1007,7 +1009,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   const size_t budget = 4 * Mesh.triangles.size();
-  Followed = 0, Detours = 0, Walked = 0, Spanning = 0;
+  Unmoved = 0, Followed = 0, Detours = 0, Walked = 0, Spanning = 0;
   // The places near moved wall, listed first so that the threads share them (they lie together).
   std::vector<size_t> near;
   for (size_t k = 0; k < Where.size(); ++k)
@@ -1044,6 +1046,16 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       {
         continue; // no section here at rest (say, a centerline point beyond the surface): nothing to compare
       }
+      oldArea[k] = Rest[k].area, oldNearest[k] = Rest[k].nearest;
+      if (!place.cut.empty() && std::none_of(place.cut.begin(), place.cut.end(), [&](const CutTriangle& c) {
+            return moved[c.vertices[0]] || moved[c.vertices[1]] || moved[c.vertices[2]];
+          }))
+      {
+        // The same triangles at the same places: the rest section, to the bit.
+        ++Unmoved;
+        newArea[k] = Rest[k].area, newNearest[k] = Rest[k].nearest;
+        continue;
+      }
       const Plane plane(place.center, place.normal);
       // Usually no vertex of the rest cut crosses the plane: the same triangles are cut. Else, on a
       // whole surface, the cut moved along the wall: walk it from the rest cut's triangles still
@@ -1070,8 +1082,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
         Index.triangles(loc.branch, loc.s, place.margin, spanning);
         now = planeSection(after, Mesh.triangles, spanning, plane);
       }
-      oldArea[k] = Rest[k].area, newArea[k] = now.area;
-      oldNearest[k] = Rest[k].nearest, newNearest[k] = now.nearest;
+      newArea[k] = now.area, newNearest[k] = now.nearest;
     }
   });
   pieces.sum(oldArea);

@@ -257,7 +257,8 @@ public:
   /**
    * One change per place; places away from every moved vertex keep 1. Not thread-safe. Each
    * place keeps the triangles its rest section cut, as long as all places together keep at most
-   * four per surface triangle. A moved section reuses them: a loop is followed round, walking
+   * four per surface triangle. Where none of their vertices moved the section is the rest one;
+   * else the moved section reuses them: a loop is followed round, walking
    * only where vertices crossed the plane; another cut is taken again where no vertex crossed,
    * else walked from the triangles still cut, both ways along each piece until it closes or
    * leaves the branch or the span. Where the wall moved off all of them it is walked as at rest;
@@ -268,12 +269,13 @@ public:
   /** @brief How the last `changes` found the moved sections it measured. */
   struct Counts
   {
+    size_t unmoved = 0;  // no vertex of the rest cut moved: the rest section
     size_t followed = 0; // the rest cut's triangles again (a loop followed round; another cut unchanged)
     size_t detours = 0;  // those walks off the rest cut and back, in all
     size_t walked = 0;   // walked from the rest cut's triangles still cut
     size_t spanning = 0; // from every triangle spanning the place
   };
-  Counts lastCounts() const { return { Followed, Detours, Walked, Spanning }; }
+  Counts lastCounts() const { return { Unmoved, Followed, Detours, Walked, Spanning }; }
 
 private:
   const VesselTree& Tree;
@@ -285,7 +287,7 @@ private:
   std::vector<SectionPlace> Places; // each place's plane and the triangles its sections are cut from
   std::vector<char> Measured;
   std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
-  std::atomic<size_t> Followed{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 };
+  std::atomic<size_t> Unmoved{ 0 }, Followed{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 };
 };
 }
 

@@ -260,6 +260,45 @@ struct SplitPieces : Pieces
 };
 }
 
+TEST(Sections, CutsWithNoVertexMovedKeepTheirRestSection)
+{
+  // A stenosis moves the wall within 4 widths of its centre; places up to two radii beyond are
+  // measured again, and those whose rest cut kept every vertex give the rest section. The same
+  // morph with every other vertex nudged by 1e-12 (so that every cut is measured) agrees.
+  auto t = tube(VesselShape::Curved);
+  std::vector<TreeLocation> where;
+  for (double s = 0.5; s < 20.0; s += 0.25)
+  {
+    where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
+  }
+  StenosisParameters st;
+  st.center = { 0, 10.0 };
+  st.areaReduction = 50.0;
+  st.width = 1.0;
+  const HugeVector<Vec3> narrowed = applyStenosis(t.tree, t.binding, t.mesh, st);
+  HugeVector<Vec3> nudged = narrowed;
+  for (size_t i = 0; i < nudged.size(); ++i)
+  {
+    if (nudged[i] == t.mesh.points[i])
+    {
+      nudged[i] += Vec3(1e-12, -1e-12, 1e-12);
+    }
+  }
+  SectionMonitor skipping(t.tree, t.binding, t.mesh, where), measuring(t.tree, t.binding, t.mesh, where);
+  const auto kept = skipping.changes(narrowed);
+  const auto measured = measuring.changes(nudged);
+  EXPECT_GT(skipping.lastCounts().unmoved, 8u);
+  EXPECT_EQ(measuring.lastCounts().unmoved, 0u);
+  int narrowedPlaces = 0;
+  for (size_t k = 0; k < where.size(); ++k)
+  {
+    EXPECT_NEAR(kept[k].areaScale, measured[k].areaScale, 1e-9) << "s = " << where[k].s;
+    EXPECT_NEAR(kept[k].radiusScale, measured[k].radiusScale, 1e-9) << "s = " << where[k].s;
+    narrowedPlaces += kept[k].areaScale < 0.99;
+  }
+  EXPECT_GT(narrowedPlaces, 20);
+}
+
 TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
 {
   // Along a bent tube, an aneurysm (walls moved along the vessel too), a stenosis and the wall
