@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <queue>
@@ -959,7 +960,14 @@ SectionMonitor::SectionMonitor(
   , Rest(Where.size())
   , Places(Where.size())
   , Measured(Where.size(), 0)
+  , First(Where.size())
 {
+  // Paths that share their first points (VMTK's, from one inlet) put places at the same spot.
+  std::map<std::pair<int, double>, size_t> seen;
+  for (size_t k = 0; k < Where.size(); ++k)
+  {
+    First[k] = seen.try_emplace({ Where[k].branch, Where[k].s }, k).first->second;
+  }
 }
 
 namespace
@@ -1016,7 +1024,8 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   {
     const auto& loc = Where[k];
     const double r = loc.branch < 0 ? 0.0 : Tree.radius(loc.branch, loc.s);
-    if (loc.branch >= 0 && loc.s + 2.0 * r >= movedFirst[loc.branch] && loc.s - 2.0 * r <= movedLast[loc.branch])
+    if (First[k] == k && loc.branch >= 0 && loc.s + 2.0 * r >= movedFirst[loc.branch] &&
+      loc.s - 2.0 * r <= movedLast[loc.branch])
     {
       near.push_back(k);
     }
@@ -1092,7 +1101,11 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<SectionChange> changes(Where.size());
   for (size_t k = 0; k < Where.size(); ++k)
   {
-    if (restMeasured(oldArea[k], oldNearest[k]) && newArea[k] / oldArea[k] > 0.0)
+    if (First[k] != k)
+    {
+      changes[k] = changes[First[k]]; // (measured at the first place there, earlier in the list)
+    }
+    else if (restMeasured(oldArea[k], oldNearest[k]) && newArea[k] / oldArea[k] > 0.0)
     {
       changes[k] = { newNearest[k] / oldNearest[k], newArea[k] / oldArea[k] };
     }

@@ -264,12 +264,18 @@ TEST(Sections, CutsWithNoVertexMovedKeepTheirRestSection)
 {
   // A stenosis moves the wall within 4 widths of its centre; places up to two radii beyond are
   // measured again, and those whose rest cut kept every vertex give the rest section. The same
-  // morph with every other vertex nudged by 1e-12 (so that every cut is measured) agrees.
+  // morph with every other vertex nudged by 1e-12 (so that every cut is measured) agrees. Places
+  // listed twice (as paths sharing their first points give) are measured once.
   auto t = tube(VesselShape::Curved);
   std::vector<TreeLocation> where;
   for (double s = 0.5; s < 20.0; s += 0.25)
   {
     where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
+  }
+  const size_t distinct = where.size();
+  for (size_t k = 0; k < distinct; k += 3)
+  {
+    where.push_back(where[k]);
   }
   StenosisParameters st;
   st.center = { 0, 10.0 };
@@ -289,6 +295,13 @@ TEST(Sections, CutsWithNoVertexMovedKeepTheirRestSection)
   const auto measured = measuring.changes(nudged);
   EXPECT_GT(skipping.lastCounts().unmoved, 8u);
   EXPECT_EQ(measuring.lastCounts().unmoved, 0u);
+  const auto counts = measuring.lastCounts();
+  EXPECT_EQ(counts.followed + counts.walked + counts.spanning, distinct); // every place near the nudged wall, once
+  for (size_t k = distinct; k < where.size(); ++k)
+  {
+    EXPECT_EQ(measured[k].areaScale, measured[3 * (k - distinct)].areaScale);
+    EXPECT_EQ(measured[k].radiusScale, measured[3 * (k - distinct)].radiusScale);
+  }
   int narrowedPlaces = 0;
   for (size_t k = 0; k < where.size(); ++k)
   {
