@@ -82,7 +82,7 @@ public:
 
 private:
   static constexpr std::size_t MaxBlocks = 16;
-  static constexpr std::size_t MaxBytes = std::size_t(256) << 20;
+  static constexpr std::size_t MaxBytes = std::size_t(128) << 20; // (what stays resident after a model is gone)
   std::mutex Mutex;
   std::vector<std::pair<void*, std::size_t>> Blocks; // oldest first
   std::size_t Total = 0;
