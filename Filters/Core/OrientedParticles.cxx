@@ -42,85 +42,119 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A)
 namespace
 {
 /**
- * @brief Newton's method for the polar rotation of A from a rotation near it: maximises
- * f(R) = tr(R^T A). With B = R^T A, f(R exp([w]x)) ~ tr B + g.w - w^T H w / 2, g = 2 axial(skew B),
- * H = tr(B) I - sym(B); the step is w = H^-1 g. A positive definite H at the converged R marks
- * the maximum over the rotations (every other critical point is a saddle or a minimum), so the
- * result is the closed form's.
+ * Newton's method for the polar rotation of A from a rotation near it, for four matrices at
+ * once, each in its own lane of the arrays (the processor overlaps the lanes' chains of
+ * dependent arithmetic, or runs them in its vector units): maximises f(R) = tr(R^T A). With
+ * B = R^T A, f(R exp([w]x)) ~ tr B + g.w - w^T H w / 2, g = 2 axial(skew B), H = tr(B) I - sym(B);
+ * the step is w = H^-1 g. A positive definite H at the converged R marks the maximum over the
+ * rotations (every other critical point is a saddle or a minimum), so the result is the closed
+ * form's. A lane stops once converged or out of the maximum's basin (a step longer than half a
+ * radian, an indefinite Hessian); a lane not converged takes the closed form.
  */
-class PolarNewton
-{
-public:
-  PolarNewton(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near)
-    : A(A)
-    , Q(near)
-    , R(near)
-  {
-  }
-  /** One step; false once converged or out of the maximum's basin (then the closed form is used). */
-  bool step()
-  {
-    const Eigen::Matrix3d B = R.transpose() * A;
-    const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
-    const double t = B.trace();
-    const double h00 = t - B(0, 0), h11 = t - B(1, 1), h22 = t - B(2, 2);
-    const double h01 = -0.5 * (B(0, 1) + B(1, 0)), h02 = -0.5 * (B(0, 2) + B(2, 0)),
-                 h12 = -0.5 * (B(1, 2) + B(2, 1));
-    const double c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22, c02 = h01 * h12 - h02 * h11;
-    const double det = h00 * c00 + h01 * c01 + h02 * c02;
-    if (!(h00 > 0.0 && c00 > 0.0 && det > 0.0)) // Sylvester's criterion (leading minors)
-    {
-      return false;
-    }
-    const double c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = h00 * h11 - h01 * h01;
-    const Eigen::Vector3d w = Eigen::Vector3d(c00 * g(0) + c01 * g(1) + c02 * g(2),
-                                c01 * g(0) + c11 * g(1) + c12 * g(2), c02 * g(0) + c12 * g(1) + c22 * g(2)) /
-      det;
-    const double length2 = w.squaredNorm();
-    if (!(length2 < 0.25))
-    {
-      return false;
-    }
-    // exp([w]x) to second order, as a unit quaternion: R stays a rotation to rounding.
-    Q = (Q * Eigen::Quaterniond(1.0, 0.5 * w(0), 0.5 * w(1), 0.5 * w(2))).normalized();
-    R = Q.toRotationMatrix();
-    Converged = length2 < 1e-16; // Newton's error after a step is of order |w|^2
-    return !Converged;
-  }
-  Eigen::Matrix3d result() const { return Converged ? R : polarRotation(A); }
-
-private:
-  const Eigen::Matrix3d& A;
-  Eigen::Quaterniond Q;
-  Eigen::Matrix3d R;
-  bool Converged = false;
-};
-
+constexpr int Lanes = 4;
 constexpr int MaxNewtonSteps = 5;
+
+void newtonLanes(const Eigen::Matrix3d* const A[Lanes], Eigen::Quaterniond* const Q[Lanes], Eigen::Matrix3d* const R[Lanes])
+{
+  using Lane = Eigen::Array<double, Lanes, 1>; // one matrix's value in each lane
+  using Flags = Eigen::Array<bool, Lanes, 1>;
+  Lane a[9], r[9], qw, qx, qy, qz;
+  for (int l = 0; l < Lanes; ++l)
+  {
+    qw[l] = Q[l]->w(), qx[l] = Q[l]->x(), qy[l] = Q[l]->y(), qz[l] = Q[l]->z();
+    for (int k = 0; k < 9; ++k)
+    {
+      a[k][l] = (*A[l])(k / 3, k % 3);
+      r[k][l] = (*R[l])(k / 3, k % 3);
+    }
+  }
+  Flags going = Flags::Constant(true), converged = Flags::Constant(false);
+  for (int step = 0; step < MaxNewtonSteps && going.any(); ++step)
+  {
+    // B = R^T A.
+    auto b = [&](int i, int j) -> Lane { return r[i] * a[j] + r[3 + i] * a[3 + j] + r[6 + i] * a[6 + j]; };
+    const Lane b00 = b(0, 0), b01 = b(0, 1), b02 = b(0, 2), b10 = b(1, 0), b11 = b(1, 1), b12 = b(1, 2),
+               b20 = b(2, 0), b21 = b(2, 1), b22 = b(2, 2);
+    const Lane g0 = b21 - b12, g1 = b02 - b20, g2 = b10 - b01;
+    const Lane t = b00 + b11 + b22;
+    const Lane h00 = t - b00, h11 = t - b11, h22 = t - b22;
+    const Lane h01 = -0.5 * (b01 + b10), h02 = -0.5 * (b02 + b20), h12 = -0.5 * (b12 + b21);
+    const Lane c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22, c02 = h01 * h12 - h02 * h11;
+    const Lane det = h00 * c00 + h01 * c01 + h02 * c02;
+    const Lane c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = h00 * h11 - h01 * h01;
+    const Lane inverse = det.inverse();
+    const Lane w0 = (c00 * g0 + c01 * g1 + c02 * g2) * inverse, w1 = (c01 * g0 + c11 * g1 + c12 * g2) * inverse,
+               w2 = (c02 * g0 + c12 * g1 + c22 * g2) * inverse;
+    const Lane length2 = w0 * w0 + w1 * w1 + w2 * w2;
+    // (Sylvester's criterion: the leading minors positive)
+    const Flags moves = going && h00 > 0.0 && c00 > 0.0 && det > 0.0 && length2 < 0.25;
+    // exp([w]x) to second order, as a unit quaternion: R stays a rotation to rounding.
+    const Lane x = 0.5 * w0, y = 0.5 * w1, z = 0.5 * w2;
+    Lane nw = qw - qx * x - qy * y - qz * z, nx = qw * x + qx + qy * z - qz * y, ny = qw * y + qy + qz * x - qx * z,
+         nz = qw * z + qz + qx * y - qy * x;
+    const Lane unit = (nw * nw + nx * nx + ny * ny + nz * nz).rsqrt();
+    nw *= unit, nx *= unit, ny *= unit, nz *= unit;
+    const Lane tx = 2.0 * nx, ty = 2.0 * ny, tz = 2.0 * nz;
+    const Lane twx = tx * nw, twy = ty * nw, twz = tz * nw, txx = tx * nx, txy = ty * nx, txz = tz * nx, tyy = ty * ny,
+               tyz = tz * ny, tzz = tz * nz;
+    const Lane turned[9] = { 1.0 - (tyy + tzz), txy - twz, txz + twy, txy + twz, 1.0 - (txx + tzz), tyz - twx,
+      txz - twy, tyz + twx, 1.0 - (txx + tyy) };
+    for (int k = 0; k < 9; ++k)
+    {
+      r[k] = moves.select(turned[k], r[k]);
+    }
+    qw = moves.select(nw, qw), qx = moves.select(nx, qx), qy = moves.select(ny, qy), qz = moves.select(nz, qz);
+    // Newton's error after a step is of order |w|^2.
+    converged = converged || (moves && length2 < 1e-16);
+    going = moves && length2 >= 1e-16;
+  }
+  for (int l = 0; l < Lanes; ++l)
+  {
+    if (converged[l])
+    {
+      for (int k = 0; k < 9; ++k)
+      {
+        (*R[l])(k / 3, k % 3) = r[k][l];
+      }
+      *Q[l] = Eigen::Quaterniond(qw[l], qx[l], qy[l], qz[l]);
+    }
+    else
+    {
+      *R[l] = polarRotation(*A[l]);
+      *Q[l] = Eigen::Quaterniond(*R[l]);
+    }
+  }
+}
 }
 
 Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near)
 {
-  PolarNewton newton(A, near);
-  for (int k = 0; k < MaxNewtonSteps && newton.step(); ++k)
-  {
-  }
-  return newton.result();
+  Eigen::Quaterniond Q(near);
+  Eigen::Matrix3d R = near;
+  polarRotations(&A, &Q, &R, 1);
+  return R;
 }
 
-void polarRotations(const Eigen::Matrix3d& A1, const Eigen::Matrix3d& A2, Eigen::Matrix3d& R1, Eigen::Matrix3d& R2)
+void polarRotations(const Eigen::Matrix3d* A, Eigen::Quaterniond* Q, Eigen::Matrix3d* R, size_t count)
 {
-  // Two independent chains of dependent arithmetic, stepped together so that the processor
-  // overlaps them.
-  PolarNewton first(A1, R1), second(A2, R2);
-  bool firstGoing = true, secondGoing = true;
-  for (int k = 0; k < MaxNewtonSteps && (firstGoing || secondGoing); ++k)
+  for (size_t first = 0; first < count; first += Lanes)
   {
-    firstGoing = firstGoing && first.step();
-    secondGoing = secondGoing && second.step();
+    // A last, partial group repeats its last matrix in the spare lanes, on copies.
+    Eigen::Quaterniond spareQ[Lanes];
+    Eigen::Matrix3d spareR[Lanes];
+    const Eigen::Matrix3d* lanesA[Lanes];
+    Eigen::Quaterniond* lanesQ[Lanes];
+    Eigen::Matrix3d* lanesR[Lanes];
+    for (size_t l = 0; l < Lanes; ++l)
+    {
+      const size_t i = std::min(first + l, count - 1);
+      const bool spare = first + l >= count;
+      lanesA[l] = &A[i];
+      lanesQ[l] = spare ? &(spareQ[l] = Q[i]) : &Q[i];
+      lanesR[l] = spare ? &(spareR[l] = R[i]) : &R[i];
+    }
+    newtonLanes(lanesA, lanesQ, lanesR);
   }
-  R1 = first.result();
-  R2 = second.result();
 }
 
 OrientedParticles::OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vector<std::vector<int>> neighbours,
@@ -130,18 +164,34 @@ OrientedParticles::OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vec
   , Parameters(parameters)
 {
   const size_t n = Rest.size();
-  Clusters.resize(n);
   double spacing = 0.0;
   int links = 0;
+  ClusterStart.push_back(0);
   for (size_t i = 0; i < n; ++i)
   {
-    Clusters[i].push_back(static_cast<int>(i));
+    Members.push_back(static_cast<int>(i));
     for (int j : neighbours[i])
     {
-      Clusters[i].push_back(j);
+      Members.push_back(j);
       spacing += (Rest[j] - Rest[i]).norm();
       ++links;
     }
+    ClusterStart.push_back(static_cast<int>(Members.size()));
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+    {
+      centre += Rest[Members[m]];
+    }
+    centre /= static_cast<double>(ClusterStart[i + 1] - ClusterStart[i]);
+    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+    {
+      RestOffsets.push_back(Rest[Members[m]] - centre);
+    }
+  }
+  Memberships.assign(n, 0);
+  for (int j : Members)
+  {
+    ++Memberships[j];
   }
   spacing = links > 0 ? spacing / links : 1.0;
   const double a = Parameters.particleSize * spacing;
@@ -149,6 +199,7 @@ OrientedParticles::OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vec
   Positions = Rest;
   Velocities.assign(n, Eigen::Vector3d::Zero());
   Rotations.assign(n, Eigen::Matrix3d::Identity());
+  Orientations.assign(n, Eigen::Quaterniond::Identity());
 }
 
 void OrientedParticles::setState(std::vector<Eigen::Vector3d> positions, std::vector<Eigen::Vector3d> velocities,
@@ -157,6 +208,11 @@ void OrientedParticles::setState(std::vector<Eigen::Vector3d> positions, std::ve
   Positions = std::move(positions);
   Velocities = std::move(velocities);
   Rotations = std::move(rotations);
+  Orientations.clear();
+  for (const auto& rotation : Rotations)
+  {
+    Orientations.emplace_back(rotation);
+  }
 }
 
 double OrientedParticles::kineticEnergy() const
@@ -169,44 +225,31 @@ double OrientedParticles::kineticEnergy() const
   return e;
 }
 
-Eigen::Matrix3d OrientedParticles::momentMatrix(int i, const std::vector<Eigen::Vector3d>& current,
-  Eigen::Vector3d& centre, Eigen::Vector3d& restCentre) const
-{
-  const auto& cluster = Clusters[i];
-  centre.setZero();
-  restCentre.setZero();
-  for (int j : cluster)
-  {
-    centre += current[j];
-    restCentre += Rest[j];
-  }
-  centre /= static_cast<double>(cluster.size());
-  restCentre /= static_cast<double>(cluster.size());
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  for (int j : cluster)
-  {
-    // Point term plus the particle's own ellipsoid (Mueller & Chentanez 2011, eq. 9).
-    A += (current[j] - centre) * (Rest[j] - restCentre).transpose() + SphereTerm * Rotations[j];
-  }
-  return A;
-}
-
 void OrientedParticles::matchClusters(const std::vector<Eigen::Vector3d>& current,
-  std::vector<Eigen::Matrix3d>& matched, std::vector<Eigen::Vector3d>& centres,
-  std::vector<Eigen::Vector3d>& restCentres) const
+  const std::vector<Eigen::Matrix3d>& ellipsoids, std::vector<Eigen::Quaterniond>& matchedQ,
+  std::vector<Eigen::Matrix3d>& matched, std::vector<Eigen::Vector3d>& centres) const
 {
   const size_t n = current.size();
-  for (size_t i = 0; i + 1 < n; i += 2)
+  std::vector<Eigen::Matrix3d> moments(n);
+  for (size_t i = 0; i < n; ++i)
   {
-    const Eigen::Matrix3d A1 = momentMatrix(static_cast<int>(i), current, centres[i], restCentres[i]);
-    const Eigen::Matrix3d A2 = momentMatrix(static_cast<int>(i + 1), current, centres[i + 1], restCentres[i + 1]);
-    polarRotations(A1, A2, matched[i], matched[i + 1]);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+    {
+      centre += current[Members[m]];
+    }
+    centre /= static_cast<double>(ClusterStart[i + 1] - ClusterStart[i]);
+    // Point terms plus the particles' own ellipsoids (Mueller & Chentanez 2011, eq. 9), summed
+    // in a local (kept in registers) rather than in the array.
+    Eigen::Matrix3d A = ellipsoids[i];
+    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+    {
+      A.noalias() += (current[Members[m]] - centre) * RestOffsets[m].transpose();
+    }
+    moments[i] = A;
+    centres[i] = centre;
   }
-  if (n % 2 == 1)
-  {
-    const Eigen::Matrix3d A = momentMatrix(static_cast<int>(n - 1), current, centres[n - 1], restCentres[n - 1]);
-    matched[n - 1] = polarRotation(A, matched[n - 1]);
-  }
+  polarRotations(moments.data(), matchedQ.data(), matched.data(), n);
 }
 
 void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
@@ -222,34 +265,41 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
     predicted[handle] = handlePosition;
   }
   auto fixed = [&](size_t i) { return Pinned[i] || static_cast<int>(i) == handle; };
-  std::vector<Eigen::Vector3d> shift(n), centres(n), restCentres(n);
-  std::vector<int> count(n);
+  std::vector<Eigen::Vector3d> shift(n), centres(n);
+  // The particles' ellipsoids turn only between time steps: their part of each moment matrix.
+  std::vector<Eigen::Matrix3d> ellipsoids(n, Eigen::Matrix3d::Zero());
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+    {
+      ellipsoids[i] += SphereTerm * Rotations[Members[m]];
+    }
+  }
   // Each cluster's rotation changes little from round to round: the last one starts the next.
   std::vector<Eigen::Matrix3d> matched = Rotations;
+  std::vector<Eigen::Quaterniond> matchedQ = Orientations;
   for (int round = 0; round < Parameters.iterations; ++round)
   {
-    matchClusters(predicted, matched, centres, restCentres);
+    matchClusters(predicted, ellipsoids, matchedQ, matched, centres);
     std::fill(shift.begin(), shift.end(), Eigen::Vector3d::Zero());
-    std::fill(count.begin(), count.end(), 0);
     for (size_t i = 0; i < n; ++i)
     {
-      for (int j : Clusters[i])
+      for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
       {
-        const Eigen::Vector3d goal = centres[i] + matched[i] * (Rest[j] - restCentres[i]);
-        shift[j] += goal - predicted[j];
-        ++count[j];
+        const int j = Members[m];
+        shift[j] += centres[i] + matched[i] * RestOffsets[m] - predicted[j];
       }
     }
     // Jacobi-style: average the goals of all clusters a particle belongs to (order-independent).
     for (size_t i = 0; i < n; ++i)
     {
-      if (!fixed(i) && count[i] > 0)
+      if (!fixed(i))
       {
-        predicted[i] += Parameters.stiffness * shift[i] / static_cast<double>(count[i]);
+        predicted[i] += Parameters.stiffness * shift[i] / static_cast<double>(Memberships[i]);
       }
     }
   }
-  matchClusters(predicted, matched, centres, restCentres);
+  matchClusters(predicted, ellipsoids, matchedQ, matched, centres);
   for (size_t i = 0; i < n; ++i)
   {
     Velocities[i] = fixed(i) ? Eigen::Vector3d::Zero()
@@ -257,5 +307,6 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
     Positions[i] = predicted[i];
   }
   Rotations = std::move(matched);
+  Orientations = std::move(matchedQ);
 }
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cstddef>
 #include <vector>
 
 namespace vesselmorph
@@ -50,21 +51,27 @@ public:
   double kineticEnergy() const;
 
 private:
-  /** Cluster i's moment matrix at `current`, and its centres there and at rest. */
-  Eigen::Matrix3d momentMatrix(int i, const std::vector<Eigen::Vector3d>& current, Eigen::Vector3d& centre,
-    Eigen::Vector3d& restCentre) const;
-  /** Every cluster's best rotation onto `current`, each found from its last one (`matched` in, out). */
-  void matchClusters(const std::vector<Eigen::Vector3d>& current, std::vector<Eigen::Matrix3d>& matched,
-    std::vector<Eigen::Vector3d>& centres, std::vector<Eigen::Vector3d>& restCentres) const;
+  /**
+   * Every cluster's best rotation onto `current`, each found from its last one (in, out: both
+   * forms), and its centre there; `ellipsoids`: the particles' part of each moment matrix.
+   */
+  void matchClusters(const std::vector<Eigen::Vector3d>& current, const std::vector<Eigen::Matrix3d>& ellipsoids,
+    std::vector<Eigen::Quaterniond>& matchedQ, std::vector<Eigen::Matrix3d>& matched,
+    std::vector<Eigen::Vector3d>& centres) const;
 
   std::vector<Eigen::Vector3d> Rest;
-  std::vector<std::vector<int>> Clusters; // particle i and its neighbours
+  // Cluster i: particle i and its neighbours, members [ClusterStart[i], ClusterStart[i + 1]).
+  std::vector<int> ClusterStart;
+  std::vector<int> Members;
+  std::vector<Eigen::Vector3d> RestOffsets; // of each member from its cluster's rest centre
+  std::vector<int> Memberships; // how many clusters each particle is in (at least its own)
   std::vector<bool> Pinned;
   ParticleParameters Parameters;
   double SphereTerm = 0.0; // a^2 / 5: the moment of a unit-mass sphere of radius a
   std::vector<Eigen::Vector3d> Positions;
   std::vector<Eigen::Vector3d> Velocities;
   std::vector<Eigen::Matrix3d> Rotations;
+  std::vector<Eigen::Quaterniond> Orientations; // the same rotations as unit quaternions (Newton's state)
 };
 
 /** The rotation of the polar decomposition of A (nearest proper rotation). */
@@ -78,8 +85,11 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A);
  */
 Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& near);
 
-/** The same for two matrices at once (R1, R2: the rotations near them in, theirs out), faster than one by one. */
-void polarRotations(const Eigen::Matrix3d& A1, const Eigen::Matrix3d& A2, Eigen::Matrix3d& R1, Eigen::Matrix3d& R2);
+/**
+ * The same for `count` matrices A, faster than one by one: the rotations near them in, theirs
+ * out, each as a unit quaternion Q and its matrix R.
+ */
+void polarRotations(const Eigen::Matrix3d* A, Eigen::Quaterniond* Q, Eigen::Matrix3d* R, size_t count);
 }
 
 #endif

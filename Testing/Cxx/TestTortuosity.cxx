@@ -135,12 +135,26 @@ TEST(OrientedParticles, PolarRotationFromANearbyRotation)
     }
     const Eigen::Matrix3d far = expected * randomRotation(2.5);
     EXPECT_EQ(polarRotation(A, far), polarRotation(A)) << i;
-    // Two at once, one of them from afar: each the same as alone.
-    Eigen::Matrix3d R1 = expected * randomRotation(1e-3), R2 = far;
-    const Eigen::Matrix3d alone1 = polarRotation(A, R1), alone2 = polarRotation(A.transpose(), R2);
-    polarRotations(A, A.transpose(), R1, R2);
-    EXPECT_EQ(R1, alone1) << i;
-    EXPECT_EQ(R2, alone2) << i;
+    // Several at once (a full group of lanes and a part of one), some from afar: each the same as alone.
+    const Eigen::Matrix3d many[5] = { A, A.transpose(), -A, A, 2.0 * A.transpose() };
+    Eigen::Matrix3d near[5] = { expected * randomRotation(1e-3), far, -expected, far, expected.transpose() };
+    Eigen::Matrix3d alone[5];
+    for (int k = 0; k < 5; ++k)
+    {
+      alone[k] = polarRotation(many[k], near[k]);
+    }
+    Eigen::Quaterniond nearQ[5];
+    for (int k = 0; k < 5; ++k)
+    {
+      nearQ[k] = Eigen::Quaterniond(near[k]);
+    }
+    polarRotations(many, nearQ, near, 5);
+    for (int k = 0; k < 5; ++k)
+    {
+      EXPECT_EQ(near[k], alone[k]) << i << " " << k;
+      // (the quaternion of the closed form's matrix, which is orthonormal to about 1e-12)
+      EXPECT_LT((nearQ[k].toRotationMatrix() - alone[k]).norm(), 1e-10) << i << " " << k;
+    }
   }
 }
 
