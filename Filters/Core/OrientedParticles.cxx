@@ -240,13 +240,20 @@ void OrientedParticles::matchClusters(const std::vector<Eigen::Vector3d>& curren
     }
     centre /= static_cast<double>(ClusterStart[i + 1] - ClusterStart[i]);
     // Point terms plus the particles' own ellipsoids (Mueller & Chentanez 2011, eq. 9), summed
-    // in a local (kept in registers) rather than in the array.
-    Eigen::Matrix3d A = ellipsoids[i];
+    // in scalars (registers: Eigen's 3x3 sums went through the stack, in pieces the processor
+    // could not forward).
+    double a[9];
+    std::copy_n(ellipsoids[i].data(), 9, a); // column-major: a[3 c + r] is A(r, c)
     for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
     {
-      A.noalias() += (current[Members[m]] - centre) * RestOffsets[m].transpose();
+      const Eigen::Vector3d d = current[Members[m]] - centre;
+      const Eigen::Vector3d& o = RestOffsets[m];
+      for (int c = 0; c < 3; ++c)
+      {
+        a[3 * c] += d.x() * o[c], a[3 * c + 1] += d.y() * o[c], a[3 * c + 2] += d.z() * o[c];
+      }
     }
-    moments[i] = A;
+    std::copy_n(a, 9, moments[i].data());
     centres[i] = centre;
   }
   polarRotations(moments.data(), matchedQ.data(), matched.data(), n);
