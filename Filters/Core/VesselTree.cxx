@@ -274,14 +274,27 @@ private:
     return chains;
   }
 
-  /** The closest point of the branches built so far (ties to the lower branch, then segment). */
-  Hit closest(const Vec3& p) const
+  /**
+   * The closest point of the branches built so far (ties to the lower branch, then segment).
+   * `near`, a hit of a point close by (consecutive points of a chain), bounds the search from
+   * the start: blocks beyond it cannot hold the answer.
+   */
+  Hit closest(const Vec3& p, const Hit& near = Hit()) const
   {
     Hit best;
+    double bound = best.distance; // squared, as best.distance until the end
+    if (near.branch >= 0 && near.branch < static_cast<int>(Branches.size()) && near.segment >= 0 &&
+      near.segment + 1 < static_cast<int>(Branches[near.branch].points.size()))
+    {
+      const auto& pts = Branches[near.branch].points;
+      double t;
+      bound = segmentDistance2(pts[near.segment], pts[near.segment + 1], p, t);
+    }
     for (const Block& block : blocks())
     {
       // (A margin for the roundings: a block is skipped only when far beyond the best.)
-      if ((block.lo - p).cwiseMax(p - block.hi).cwiseMax(0.0).squaredNorm() > best.distance * (1.0 + 1e-9))
+      if ((block.lo - p).cwiseMax(p - block.hi).cwiseMax(0.0).squaredNorm() >
+        std::min(best.distance, bound) * (1.0 + 1e-9))
       {
         continue;
       }
@@ -398,7 +411,7 @@ private:
       std::vector<bool> on(n);
       for (int i = 0; i < n; ++i)
       {
-        hits[i] = closest(Input.points[chain[i]]);
+        hits[i] = closest(Input.points[chain[i]], i > 0 ? hits[i - 1] : Hit());
         on[i] = hits[i].distance <= tolerance(chain[i]) || skipped[i];
       }
       int a = 0;
