@@ -324,6 +324,7 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
       candidates(boxes[k].lo, boxes[k].hi, lists[k]);
     }
   });
+  const CellCandidates cells(lists, Segments);
   parallelFor(n, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
@@ -331,23 +332,84 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
       {
         found(i, nearest(points[i]));
       }
-      if (cellOf[i] < 0)
+      if (cellOf[i] >= 0)
       {
-        continue;
+        found(i, cells.nearest(static_cast<size_t>(cellOf[i]), points[i]));
       }
-      Nearest best;
-      double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
-      for (const Candidate& candidate : lists[cellOf[i]])
-      {
-        if (candidate.leastScore2 > bestScore2)
-        {
-          break; // nor can any after it
-        }
-        score(candidate.segment, points[i], best, bestScore2, bestDistance2);
-      }
-      best.distance = std::sqrt(bestDistance2);
-      found(i, best);
     }
   });
+}
+
+SegmentSearch::CellCandidates::CellCandidates(
+  const std::vector<std::vector<Candidate>>& lists, const std::vector<Stored>& segments)
+{
+  size_t total = 0;
+  for (const auto& list : lists)
+  {
+    total += (list.size() + Quad - 1) / Quad * Quad;
+  }
+  for (auto* field : { &Least, &AX, &AY, &AZ, &ABX, &ABY, &ABZ, &InverseLength2, &RadiusA, &RadiusB })
+  {
+    field->resize(total);
+  }
+  Index.resize(total);
+  Start.reserve(lists.size() + 1);
+  size_t at = 0;
+  for (const auto& list : lists)
+  {
+    Start.push_back(at);
+    const size_t padded = (list.size() + Quad - 1) / Quad * Quad;
+    for (size_t k = 0; k < padded; ++k, ++at)
+    {
+      // (padded with copies of the last, which can only tie with it: the lower index wins ties anyway)
+      const Candidate& candidate = list[std::min(k, list.size() - 1)];
+      const Stored& segment = segments[candidate.segment];
+      Least[at] = k < list.size() ? candidate.leastScore2 : std::numeric_limits<double>::infinity();
+      AX[at] = segment.a.x(), AY[at] = segment.a.y(), AZ[at] = segment.a.z();
+      ABX[at] = segment.ab.x(), ABY[at] = segment.ab.y(), ABZ[at] = segment.ab.z();
+      InverseLength2[at] = segment.inverseLength2;
+      RadiusA[at] = segment.radiusA, RadiusB[at] = segment.radiusB;
+      Index[at] = segment.index;
+    }
+  }
+  Start.push_back(at);
+}
+
+SegmentSearch::Nearest SegmentSearch::CellCandidates::nearest(size_t cell, const Vec3& q) const
+{
+  // score()'s arithmetic, four candidates at a time in vector lanes (the same roundings), and
+  // its choices in the list's order.
+  using Lanes = Eigen::Array<double, Quad, 1>;
+  auto lanes = [](const HugeVector<double>& field, size_t k) { return Eigen::Map<const Lanes>(&field[k]); };
+  Nearest best;
+  double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
+  for (size_t k = Start[cell]; k < Start[cell + 1]; k += Quad)
+  {
+    const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
+    const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
+    const Lanes t =
+      (((q.x() - ax) * abx + (q.y() - ay) * aby + (q.z() - az) * abz) * lanes(InverseLength2, k)).max(0.0).min(1.0);
+    const Lanes dx = ax + t * abx - q.x(), dy = ay + t * aby - q.y(), dz = az + t * abz - q.z();
+    const Lanes d2 = dx * dx + dy * dy + dz * dz;
+    const Lanes r = (1.0 - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
+    const Lanes score2 = d2 / (r * r);
+    for (int j = 0; j < Quad; ++j)
+    {
+      if (Least[k + j] > bestScore2)
+      {
+        best.distance = std::sqrt(bestDistance2);
+        return best; // nor can any after it
+      }
+      if (score2[j] < bestScore2 || (score2[j] == bestScore2 && Index[k + j] < best.segment))
+      {
+        bestScore2 = score2[j];
+        bestDistance2 = d2[j];
+        best.segment = Index[k + j];
+        best.t = t[j];
+      }
+    }
+  }
+  best.distance = std::sqrt(bestDistance2);
+  return best;
 }
 }

@@ -1,6 +1,7 @@
 #ifndef vesselmorph_SegmentSearch_h
 #define vesselmorph_SegmentSearch_h
 
+#include "HugePages.h"
 #include "SharedArray.h"
 
 #include <Eigen/Core>
@@ -80,6 +81,23 @@ private:
   };
   /** The segments that can be nearest somewhere in the box [lo, hi], by their least possible score. */
   void candidates(const Vec3& lo, const Vec3& hi, std::vector<Candidate>& out) const;
+  /**
+   * @brief The candidate lists of the cells of nearestOfEach() with their segments' data, one
+   * array per field, each list padded to whole groups of four (scored together).
+   */
+  class CellCandidates
+  {
+  public:
+    CellCandidates(const std::vector<std::vector<Candidate>>& lists, const std::vector<Stored>& segments);
+    /** What nearest() answers for a point q of the cell. */
+    Nearest nearest(size_t cell, const Vec3& q) const;
+
+  private:
+    static constexpr int Quad = 4;
+    std::vector<size_t> Start; // cell k's: [Start[k], Start[k + 1])
+    HugeVector<double> Least, AX, AY, AZ, ABX, ABY, ABZ, InverseLength2, RadiusA, RadiusB;
+    HugeVector<int> Index;
+  };
   /** Scores segment s (in leaf order) for q, keeping the best as nearest() does. */
   void score(int s, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const;
 
