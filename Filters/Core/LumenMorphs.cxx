@@ -889,8 +889,16 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     std::partial_sum(start.begin(), start.end(), start.begin());
     next[b].assign(start.begin(), start.end() - 1);
     Branches[b].triangles.resize(start.back());
+    Branches[b].begins.resize(start.back());
+    Branches[b].ends.resize(start.back());
   }
-  forEachBranch([&](int t, int b, double begin, double) { Branches[b].triangles[next[b][bucket(b, begin)]++] = t; });
+  forEachBranch([&](int t, int b, double begin, double end) {
+    auto& branch = Branches[b];
+    const size_t k = next[b][bucket(b, begin)]++;
+    branch.triangles[k] = t;
+    branch.begins[k] = begin;
+    branch.ends[k] = end;
+  });
 }
 
 void SectionIndex::span(int t, int b, double& begin, double& end) const
@@ -940,12 +948,9 @@ void SectionIndex::triangles(int b, double s, double margin, std::vector<int>& o
   const size_t first = branch.bucketStart[bucket(b, lo)], last = branch.bucketStart[bucket(b, hi) + 1];
   for (size_t k = first; k < last; ++k)
   {
-    double begin, end;
-    const int t = branch.triangles[k];
-    span(t, b, begin, end);
-    if (begin >= lo && begin <= hi && end >= s - margin)
+    if (branch.begins[k] >= lo && branch.begins[k] <= hi && branch.ends[k] >= s - margin)
     {
-      out.push_back(t);
+      out.push_back(branch.triangles[k]);
     }
   }
 }

@@ -148,6 +148,7 @@ private:
   struct BranchBuckets
   {
     HugeVector<int> triangles;       // by bucket of the span's begin, then by index
+    HugeVector<double> begins, ends; // each one's span on the branch
     std::vector<size_t> bucketStart; // triangles of bucket k: [bucketStart[k], bucketStart[k + 1])
     double inverseBucketWidth = 1.0;
     double widest = 0.0; // the longest span
