@@ -380,7 +380,7 @@ SegmentSearch::Nearest SegmentSearch::CellCandidates::nearest(size_t cell, const
   // score()'s arithmetic, four candidates at a time in vector lanes (the same roundings), and
   // its choices in the list's order.
   using Lanes = Eigen::Array<double, Quad, 1>;
-  auto lanes = [](const HugeVector<double>& field, size_t k) { return Eigen::Map<const Lanes>(&field[k]); };
+  auto lanes = [](const std::vector<double>& field, size_t k) { return Eigen::Map<const Lanes>(&field[k]); };
   Nearest best;
   double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
   for (size_t k = Start[cell]; k < Start[cell + 1]; k += Quad)

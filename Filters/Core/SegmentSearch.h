@@ -1,7 +1,6 @@
 #ifndef vesselmorph_SegmentSearch_h
 #define vesselmorph_SegmentSearch_h
 
-#include "HugePages.h"
 #include "SharedArray.h"
 
 #include <Eigen/Core>
@@ -95,8 +94,9 @@ private:
   private:
     static constexpr int Quad = 4;
     std::vector<size_t> Start; // cell k's: [Start[k], Start[k + 1])
-    HugeVector<double> Least, AX, AY, AZ, ABX, ABY, ABZ, InverseLength2, RadiusA, RadiusB;
-    HugeVector<int> Index;
+    // (plain vectors: scratch of one binding, a dozen blocks that would crowd out the huge ones kept for reuse)
+    std::vector<double> Least, AX, AY, AZ, ABX, ABY, ABZ, InverseLength2, RadiusA, RadiusB;
+    std::vector<int> Index;
   };
   /** Scores segment s (in leaf order) for q, keeping the best as nearest() does. */
   void score(int s, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const;
