@@ -84,23 +84,33 @@ HugeVector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles,
   }
   for (std::size_t v = 0; v < vertices; ++v)
   {
-    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+    // The group (about six half-edges) sorted by the larger vertex: the two sides of an edge
+    // side by side, a run of exactly two.
+    HalfEdge* const first = &halfEdges[0] + start[v];
+    HalfEdge* const last = &halfEdges[0] + start[v + 1];
+    for (HalfEdge* h = first + 1; h < last; ++h)
     {
-      // The one other half-edge to the same vertex, if exactly one.
-      int uses = 1;
-      std::uint32_t twin = 0;
-      for (std::uint32_t j = start[v]; j < start[v + 1]; ++j)
+      const HalfEdge moving = *h;
+      HalfEdge* to = h;
+      for (; to > first && (to - 1)->larger > moving.larger; --to)
       {
-        if (j != i && halfEdges[j].larger == halfEdges[i].larger)
-        {
-          ++uses;
-          twin = halfEdges[j].id;
-        }
+        *to = *(to - 1);
       }
-      if (uses == 2)
+      *to = moving;
+    }
+    for (HalfEdge* run = first; run < last;)
+    {
+      HalfEdge* end = run + 1;
+      while (end < last && end->larger == run->larger)
       {
-        across[halfEdges[i].id / 3][halfEdges[i].id % 3] = static_cast<int>(twin / 3);
+        ++end;
       }
+      if (end - run == 2)
+      {
+        across[run[0].id / 3][run[0].id % 3] = static_cast<int>(run[1].id / 3);
+        across[run[1].id / 3][run[1].id % 3] = static_cast<int>(run[0].id / 3);
+      }
+      run = end;
     }
   }
   return across;
