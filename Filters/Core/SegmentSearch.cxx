@@ -32,6 +32,12 @@ SegmentSearch::SegmentSearch(const std::vector<RadiusSegment>& segments)
     build(stored, 0, static_cast<int>(stored.size()));
   }
   Segments = std::move(stored);
+  for (const Stored& s : Segments)
+  {
+    const double a = std::abs(s.radiusA), b = std::abs(s.radiusB);
+    const double smaller = (s.radiusA > 0.0) == (s.radiusB > 0.0) ? std::min(a, b) : 0.0;
+    InverseRadii.push_back({ 1.0 / std::max(a, b), 1.0 / smaller });
+  }
   std::vector<double> radii;
   for (const auto& segment : segments)
   {
@@ -197,21 +203,16 @@ void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candi
     {
       for (int i = node.first; i < node.first + node.count; ++i)
       {
-        const Stored& s = Segments[i];
-        const double t = std::clamp((c - s.a).dot(s.ab) * s.inverseLength2, 0.0, 1.0);
-        const double d = (s.a + t * s.ab - c).norm();
-        const double a = std::abs(s.radiusA), b = std::abs(s.radiusB);
-        const double larger = std::max(a, b);
-        if (!(larger > 0.0))
+        const auto [inverseLarger, inverseSmaller] = InverseRadii[i];
+        if (!(inverseLarger < std::numeric_limits<double>::infinity()))
         {
           continue; // scores infinite or undefined everywhere: never nearest
         }
-        const double smaller = (s.radiusA > 0.0) == (s.radiusB > 0.0) ? std::min(a, b) : 0.0;
-        if (smaller > 0.0)
-        {
-          most = std::min(most, (d + h) / smaller * (1.0 + 1e-9));
-        }
-        const double least = std::max(0.0, d - h) / larger * (1.0 - 1e-9);
+        const Stored& s = Segments[i];
+        const double t = std::clamp((c - s.a).dot(s.ab) * s.inverseLength2, 0.0, 1.0);
+        const double d = (s.a + t * s.ab - c).norm();
+        most = std::min(most, (d + h) * inverseSmaller * (1.0 + 1e-9)); // (infinite for a zero or changing sign)
+        const double least = std::max(0.0, d - h) * inverseLarger * (1.0 - 1e-9);
         if (least <= most)
         {
           out.push_back({ least * least, i });

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -102,6 +103,9 @@ private:
   void score(int s, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const;
 
   std::vector<Stored> Segments; // in leaf order
+  // Of each segment (leaf order): 1 / its larger |radius| and 1 / its smaller (infinite when the
+  // radius is zero or changes sign along it), for candidates()' bounds.
+  std::vector<std::array<double, 2>> InverseRadii;
   std::vector<Node> Nodes;
   double MedianRadius = 0.0;  // of the segments' starts
   bool AllRadiiFinite = true; // else nearestOfEach() searches each point alone
