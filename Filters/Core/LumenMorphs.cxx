@@ -428,7 +428,12 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, 
   }
   const Vec3& c = plane.center;
   const Vec3 c0 = crossing[0] - c, c1 = crossing[1] - c;
-  section.area += 0.5 * c0.cross(c1).dot(plane.normal);
+  // c0 x c1 . n in scalars (Eigen's version stored the cross product and read it back in a way
+  // the processor could not forward: a sixth of this function's time).
+  const Vec3& n = plane.normal;
+  const double cx = c0.y() * c1.z() - c0.z() * c1.y(), cy = c0.z() * c1.x() - c0.x() * c1.z(),
+               cz = c0.x() * c1.y() - c0.y() * c1.x();
+  section.area += 0.5 * ((cx * n.x() + cy * n.y()) + cz * n.z());
   const Vec3 ab = crossing[1] - crossing[0];
   section.gap += ab;
   const double length2 = ab.squaredNorm();
