@@ -137,7 +137,8 @@ TEST(OrientedParticles, PolarRotationFromANearbyRotation)
     EXPECT_EQ(polarRotation(A, far), polarRotation(A)) << i;
     // Several at once (a full group of lanes and a part of one), some from afar: each the same as alone.
     const Eigen::Matrix3d many[5] = { A, A.transpose(), -A, A, 2.0 * A.transpose() };
-    Eigen::Matrix3d near[5] = { expected * randomRotation(1e-3), far, -expected, far, expected.transpose() };
+    Eigen::Matrix3d near[5] = { expected * randomRotation(1e-3), far, expected * randomRotation(0.1), far,
+      expected.transpose() };
     Eigen::Matrix3d alone[5];
     for (int k = 0; k < 5; ++k)
     {
