@@ -605,20 +605,29 @@ private:
  * all kept their side of the plane are cut as before, in the same order; where some crossed,
  * the moved cut is walked across the triangles' edges, each `accept`ed, until it is back on the
  * loop, going on round from there (`detours` counts these walks). False when the walk does not
- * come back within `Detour` triangles, or comes back against the loop's direction.
+ * come back within `Detour` triangles, or comes back against the loop's direction. `summed`
+ * receives the triangles cut, in order, and `others` the loop's triangles that were not.
  */
 template <class Accept>
 bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   const std::vector<CutTriangle>& loop, const Plane& plane, Accept&& accept, PlaneSection& section, size_t& detours,
-  LoopPositions& positions)
+  LoopPositions& positions, std::vector<CutTriangle>& summed, std::vector<CutTriangle>& others)
 {
   constexpr size_t Detour = 64;
   const size_t n = loop.size();
   std::vector<double> distances(3 * n);
   std::vector<char> kept(n);
+  summed.clear();
+  others.clear();
   for (size_t i = 0; i < n; ++i)
   {
-    kept[i] = plane.sides(points, loop[i].vertices, &distances[3 * i]) == loop[i].sides;
+    const unsigned sides = plane.sides(points, loop[i].vertices, &distances[3 * i]);
+    kept[i] = sides == loop[i].sides;
+    if (!kept[i])
+    {
+      others.push_back(loop[i]);
+      others.back().sides = static_cast<unsigned char>(sides);
+    }
   }
   const size_t start = std::find(kept.begin(), kept.end(), 1) - kept.begin();
   if (start == n)
@@ -635,6 +644,7 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
     if (kept[i])
     {
       addCut(section, points, loop[i].vertices, &distances[3 * i], plane, crossed);
+      summed.push_back(loop[i]);
       ++done;
       continue;
     }
@@ -689,9 +699,10 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
         return false;
       }
       double d[3];
-      plane.sides(points, triangles[next], d);
+      const unsigned sides = plane.sides(points, triangles[next], d);
       addCut(section, points, triangles[next], d, plane, crossed); // (entered across a crossed edge: it is cut)
       const auto& tri = triangles[next];
+      summed.push_back(cutTriangle(next, tri, sides));
       const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
       exit = (c == a && e == b) || (c == b && e == a) ? crossed[1] : crossed[0];
       t = next;
@@ -710,11 +721,12 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
  * The section walked from the triangles of an earlier cut that the plane still cuts: each piece
  * of the cut through them, both ways until it closes or `accept` refuses; a piece that closes
  * from the first of them is the section (as a loop at rest was). False when the plane cuts none.
+ * `walked` receives the triangles cut, in order, and `others` the earlier ones that were not.
  */
 template <class Accept>
 bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   const std::vector<CutTriangle>& earlier, const Plane& plane, Accept&& accept, PlaneSection& section,
-  std::vector<CutTriangle>& walked)
+  std::vector<CutTriangle>& walked, std::vector<CutTriangle>& others)
 {
   section = PlaneSection();
   walked.clear();
@@ -740,6 +752,19 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
       {
         done[found - seeds.begin()] = 1;
       }
+    }
+  }
+  others.clear();
+  std::vector<int> cut(walked.size());
+  std::transform(walked.begin(), walked.end(), cut.begin(), [](const CutTriangle& c) { return c.triangle; });
+  std::sort(cut.begin(), cut.end());
+  double d[3];
+  for (const auto& c : earlier)
+  {
+    if (!std::binary_search(cut.begin(), cut.end(), c.triangle))
+    {
+      others.push_back(c);
+      others.back().sides = static_cast<unsigned char>(plane.sides(points, c.vertices, d));
     }
   }
   return !walked.empty();
@@ -1027,7 +1052,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   const size_t budget = 4 * Mesh.triangles.size();
-  Unmoved = 0, Followed = 0, Detours = 0, Walked = 0, Spanning = 0;
+  Unmoved = 0, Followed = 0, Detours = 0, Walked = 0, Spanning = 0, Repeated = 0;
   // The places near moved wall, listed first so that the threads share them (they lie together).
   std::vector<size_t> near;
   for (size_t k = 0; k < Where.size(); ++k)
@@ -1083,21 +1108,39 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const 
       PlaneSection now;
       auto inSpan = [&](int t) { return Index.spans(t, loc.branch, loc.s, WideSectionMargin * r); };
       size_t detours = 0;
-      if (place.loop ? followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions)
-                     : sameCut(after, place.cut, plane, now))
+      auto& summed = place.lastSummed;
+      auto& others = place.lastOthers;
+      if (!summed.empty() && std::all_of(others.begin(), others.end(), [&](const CutTriangle& c) {
+            double d[3];
+            return plane.sides(after, c.vertices, d) == c.sides;
+          }) && sameCut(after, summed, plane, now))
+      {
+        ++Repeated;
+      }
+      else if (place.loop
+          ? followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions, summed, others)
+          : sameCut(after, place.cut, plane, now))
       {
         ++Followed;
         Detours += detours;
+        if (!place.loop)
+        {
+          summed.clear(); // (the rest cut again: as quick to check)
+        }
       }
-      else if (whole &&
-        (walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, walked) ||
-          walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked)))
+      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, summed, others))
       {
         ++Walked;
+      }
+      else if (whole && walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked))
+      {
+        ++Walked;
+        summed.clear();
       }
       else
       {
         ++Spanning;
+        summed.clear();
         Index.triangles(loc.branch, loc.s, place.margin, spanning);
         now = planeSection(after, Mesh.triangles, spanning, plane);
       }

@@ -241,6 +241,12 @@ struct SectionPlace
   double margin = 0.0;          // of the triangles spanning the place, when the loop walked did not close
   bool loop = false;            // the rest section is a loop walked round, `cut` in its order
   std::vector<CutTriangle> cut; // (kept by a SectionMonitor within its budget)
+  /**
+   * The last moved section followed or walked from `cut`: the triangles it summed, in order, and
+   * the others of `cut`, each with its sides then. Those sides alone decided the follow or walk, so
+   * while all keep them the moved section is the sum over `lastSummed` again.
+   */
+  std::vector<CutTriangle> lastSummed, lastOthers;
 };
 
 /**
@@ -264,6 +270,9 @@ public:
    * else walked from the triangles still cut, both ways along each piece until it closes or
    * leaves the branch or the span. Where the wall moved off all of them it is walked as at rest;
    * failing that (split surfaces, junctions) it is cut from every triangle spanning the place.
+   * A place whose last follow or walk from its rest cut met triangles that all kept their sides
+   * since takes that follow's or walk's triangles again (successive small changes of a morph
+   * mostly do), to the bit the same section.
    */
   std::vector<SectionChange> changes(ArrayView<Vec3> after, const Pieces& pieces = Pieces());
 
@@ -275,8 +284,9 @@ public:
     size_t detours = 0;  // those walks off the rest cut and back, in all
     size_t walked = 0;   // walked from the rest cut's triangles still cut
     size_t spanning = 0; // from every triangle spanning the place
+    size_t repeated = 0; // the last follow's or walk's triangles again
   };
-  Counts lastCounts() const { return { Unmoved, Followed, Detours, Walked, Spanning }; }
+  Counts lastCounts() const { return { Unmoved, Followed, Detours, Walked, Spanning, Repeated }; }
 
 private:
   const VesselTree& Tree;
@@ -289,7 +299,7 @@ private:
   std::vector<char> Measured;
   std::vector<size_t> First; // the first place at the same tree location (itself, mostly): measured for both
   std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
-  std::atomic<size_t> Unmoved{ 0 }, Followed{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 };
+  std::atomic<size_t> Unmoved{ 0 }, Followed{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 }, Repeated{ 0 };
 };
 }
 

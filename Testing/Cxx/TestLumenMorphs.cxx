@@ -382,3 +382,65 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
     }
   }
 }
+
+TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
+{
+  // A monitor takes the triangles of its last follow or walk from the rest cut again where they
+  // all kept their sides of the plane since. Along a bent tube, the wall shifted along the vessel
+  // all round and waving (vertices cross the planes: follows with detours, and walks), by
+  // successive small and large amounts: each change is, to the bit, what a new monitor measures
+  // on that surface.
+  auto t = tube(VesselShape::Curved);
+  std::vector<TreeLocation> where;
+  for (double s = 0.5; s < 20.0; s += 0.25)
+  {
+    where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
+  }
+  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0;
+  auto shiftedAlong = [&](double amount, bool waving) {
+    HugeVector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end());
+    for (size_t i = 0; i < shifted.size(); ++i)
+    {
+      const auto& v = t.binding.vertices()[i];
+      const double angle = 2.0 * 3.14159265358979 * static_cast<double>(i % 48) / 48.0; // (rings of 48)
+      if (v.cap < 0)
+      {
+        shifted[i] += amount * ringSpacing * (waving ? std::sin(3.0 * angle) : 1.0) * t.tree.tangent(v.branch, v.s);
+      }
+    }
+    return shifted;
+  };
+  SectionMonitor monitor(t.tree, t.binding, t.mesh, where);
+  size_t walkedOrDetoured = 0;
+  for (const bool waving : { false, true })
+  {
+    for (const double amount : { 1.0 / 3.0, 1.0 / 3.0 + 1e-6, 1.0 / 3.0 + 2e-6, 0.6 })
+    {
+      const auto after = shiftedAlong(amount, waving);
+      const auto changes = monitor.changes(after);
+      const auto counts = monitor.lastCounts();
+      SectionMonitor fresh(t.tree, t.binding, t.mesh, where);
+      const auto measured = fresh.changes(after);
+      for (size_t k = 0; k < where.size(); ++k)
+      {
+        EXPECT_EQ(changes[k].areaScale, measured[k].areaScale) << "s = " << where[k].s << ", " << amount;
+        EXPECT_EQ(changes[k].radiusScale, measured[k].radiusScale) << "s = " << where[k].s << ", " << amount;
+      }
+      EXPECT_EQ(counts.followed + counts.walked + counts.spanning + counts.repeated, where.size());
+      if (amount == 1.0 / 3.0)
+      {
+        // After a different shape: measured again.
+        EXPECT_LT(counts.repeated, where.size() / 2) << waving;
+        walkedOrDetoured += waving ? counts.detours : counts.walked;
+      }
+      else if (amount < 0.5)
+      {
+        // A millionth of a ring spacing further: the same triangles again (but where the plane
+        // moved off every triangle of the rest cut, walked afresh).
+        EXPECT_EQ(counts.followed, 0u) << waving;
+        EXPECT_GT(counts.repeated, where.size() / 2) << waving;
+      }
+    }
+  }
+  EXPECT_GT(walkedOrDetoured, where.size() / 2);
+}
