@@ -64,12 +64,14 @@ vtkDataArray* cellNormalsArray(vtkPolyData* surface)
 /**
  * Replaces point and cell normal arrays, when the input has them, by ones of the new shape;
  * `triangleNormals` are the new shape's triangle normals when its cells are the triangles
- * (from turnedTriangles).
+ * (from turnedTriangles). On a whole surface the point normals are found again only around the
+ * triangles `moved`, from those of the rest shape (`model`'s, found the first time).
  */
-void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
-  vesselmorph::ArrayView<Eigen::Vector3d> points, vesselmorph::ArrayView<Eigen::Vector3d> triangleNormals,
-  const vesselmorph::Pieces& pieces)
+void recomputeNormals(vtkPolyData* output, vtkVesselMorphModel& model, vesselmorph::ArrayView<Eigen::Vector3d> points,
+  vesselmorph::ArrayView<char> moved)
 {
+  const vesselmorph::SurfaceMesh& mesh = model.Mesh;
+  const vesselmorph::Pieces& pieces = *model.Pieces;
   vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
   if (!pointNormals)
   {
@@ -78,7 +80,12 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
   if (pointNormals && pointNormals->GetNumberOfComponents() == 3)
   {
     const bool active = pointNormals == output->GetPointData()->GetNormals();
-    const auto normals = vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces);
+    if (!pieces.split() && model.RestVertexNormals.empty())
+    {
+      model.RestVertexNormals = vesselmorph::vertexNormals(mesh.points, mesh.triangles);
+    }
+    const auto normals = pieces.split() ? vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces)
+                                        : vesselmorph::vertexNormals(points, mesh.triangles, moved, model.RestVertexNormals);
     auto array = vectorArrayLike(
       pointNormals, static_cast<vtkIdType>(normals.size()), [&](vtkIdType i) { return normals[i]; });
     output->GetPointData()->AddArray(array); // same name: replaces the input's array
@@ -94,7 +101,7 @@ void recomputeNormals(vtkPolyData* output, const vesselmorph::SurfaceMesh& mesh,
     if (static_cast<vtkIdType>(mesh.triangles.size()) == cells)
     {
       // Only triangles: cell c is triangle c.
-      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) { return triangleNormals[c]; });
+      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) { return model.TriangleNormals[c]; });
     }
     else
     {
@@ -202,17 +209,18 @@ std::vector<vesselmorph::meshing::Point> plainPoints(vesselmorph::ArrayView<Eige
   return plain;
 }
 
-/** The smallest angle (degrees) of the triangles with a vertex that moved, before and after. */
-std::pair<double, double> movedTrianglesAngle(
-  const vesselmorph::SurfaceMesh& mesh, vesselmorph::ArrayView<Eigen::Vector3d> after)
+/** The smallest angle (degrees) of the triangles `moved` (from movedTriangles), before and after. */
+std::pair<double, double> movedTrianglesAngle(const vesselmorph::SurfaceMesh& mesh,
+  vesselmorph::ArrayView<Eigen::Vector3d> after, vesselmorph::ArrayView<char> moved)
 {
   double before = 180.0, now = 180.0;
-  for (const auto& tri : mesh.triangles)
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
   {
-    if (std::none_of(tri.begin(), tri.end(), [&](std::int64_t v) { return after[v] != mesh.points[v]; }))
+    if (!moved[t])
     {
       continue;
     }
+    const auto& tri = mesh.triangles[t];
     auto smallest = [&](vesselmorph::ArrayView<Eigen::Vector3d> p) {
       const auto& a = p[tri[0]];
       const auto& b = p[tri[1]];
@@ -452,7 +460,9 @@ int vtkVesselMorphFilter::RequestData(
     {
       this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
     }
-    const int folded = vesselmorph::turnedTriangles(model.Mesh, points, vesselmorph::movedTriangles(model.Mesh, points),
+    const auto movedPoints = vesselmorph::movedVertices(model.Mesh, points);
+    const auto moved = vesselmorph::movedTriangles(model.Mesh.triangles, movedPoints);
+    const int folded = vesselmorph::turnedTriangles(model.Mesh, points, moved,
       withCellNormals ? &this->Model->TriangleNormals : nullptr, withCellNormals ? &model.RestTriangleNormals : nullptr);
     if (folded > 0)
     {
@@ -466,7 +476,7 @@ int vtkVesselMorphFilter::RequestData(
       {
         this->Model->InputQuality = vesselmorph::meshing::measureSurface(plainPoints(model.Mesh.points), triangles);
       }
-      const auto [angleBefore, angleAfter] = movedTrianglesAngle(model.Mesh, points);
+      const auto [angleBefore, angleAfter] = movedTrianglesAngle(model.Mesh, points, moved);
       const std::string worse = vesselmorph::meshing::describeDegradation(*this->Model->InputQuality,
         vesselmorph::meshing::measureSurface(plainPoints(points), triangles), angleBefore, angleAfter);
       if (!worse.empty())
@@ -485,7 +495,7 @@ int vtkVesselMorphFilter::RequestData(
       vesselmorph::copyVectors(points, morphed->GetData());
       output->SetPoints(morphed);
     }
-    recomputeNormals(output, model.Mesh, points, model.TriangleNormals, *model.Pieces);
+    recomputeNormals(output, *this->Model, points, moved);
 
     centerlinesOutput->ShallowCopy(tree);
     const auto& where = model.Tree.inputLocations();
@@ -498,7 +508,7 @@ int vtkVesselMorphFilter::RequestData(
         this->Model->Sections =
           std::make_unique<vesselmorph::SectionMonitor>(model.Tree, model.Binding, model.Mesh, where);
       }
-      changes = this->Model->Sections->changes(points, *model.Pieces);
+      changes = this->Model->Sections->changes(points, movedPoints, *model.Pieces);
     }
     else
     {

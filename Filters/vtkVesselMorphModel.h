@@ -37,6 +37,8 @@ struct vtkVesselMorphModel
   /** For a surface of triangles with cell normals: the rest shape's and the last update's (memory reused). */
   vesselmorph::HugeVector<vesselmorph::Vec3> RestTriangleNormals;
   vesselmorph::HugeVector<vesselmorph::Vec3> TriangleNormals;
+  /** For a whole surface with point normals: the rest shape's vertex normals. */
+  vesselmorph::HugeVector<vesselmorph::Vec3> RestVertexNormals;
   /** The last update's morphed points, whose memory (already resident) the next one reuses. */
   vesselmorph::HugeVector<vesselmorph::Vec3> PointStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */

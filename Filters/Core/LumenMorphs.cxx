@@ -276,7 +276,53 @@ HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh&
   return points;
 }
 
-HugeVector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
+HugeVector<Vec3> vertexNormals(
+  ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals)
+{
+  // The vertices of moved triangles sum their triangles' normals again, in the same order.
+  HugeVector<char> again(after.size(), 0);
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (moved[t])
+    {
+      again[triangles[t][0]] = again[triangles[t][1]] = again[triangles[t][2]] = 1;
+    }
+  }
+  HugeVector<Vec3> normals(after.size());
+  parallelFor(after.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+    {
+      normals[i] = again[i] ? Vec3::Zero() : restNormals[i];
+    }
+  });
+  for (const auto& tri : triangles)
+  {
+    if (again[tri[0]] | again[tri[1]] | again[tri[2]])
+    {
+      const Vec3 n = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
+      for (auto id : tri)
+      {
+        if (again[id])
+        {
+          normals[id] += n;
+        }
+      }
+    }
+  }
+  parallelFor(after.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+    {
+      if (again[i])
+      {
+        const double len = normals[i].norm();
+        normals[i] = len > 0.0 ? Vec3(normals[i] / len) : Vec3::Zero();
+      }
+    }
+  });
+  return normals;
+}
+
+HugeVector<char> movedVertices(const SurfaceMesh& mesh, ArrayView<Vec3> after)
 {
   HugeVector<char> vertices(mesh.points.size());
   parallelFor(vertices.size(), [&](size_t begin, size_t end) {
@@ -285,15 +331,20 @@ HugeVector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after)
       vertices[i] = after[i] != mesh.points[i];
     }
   });
-  HugeVector<char> triangles(mesh.triangles.size());
+  return vertices;
+}
+
+HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> movedVertices)
+{
+  HugeVector<char> moved(triangles.size());
   parallelFor(triangles.size(), [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t)
     {
-      const auto& tri = mesh.triangles[t];
-      triangles[t] = vertices[tri[0]] | vertices[tri[1]] | vertices[tri[2]];
+      const auto& tri = triangles[t];
+      moved[t] = movedVertices[tri[0]] | movedVertices[tri[1]] | movedVertices[tri[2]];
     }
   });
-  return triangles;
+  return moved;
 }
 
 HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)
@@ -730,41 +781,40 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
 {
   section = PlaneSection();
   walked.clear();
-  std::vector<int> seeds(earlier.size());
-  std::transform(earlier.begin(), earlier.end(), seeds.begin(), [](const CutTriangle& c) { return c.triangle; });
+  others.clear();
+  // The earlier triangles by index (pieces are walked from the lowest still cut) and where each is.
+  std::vector<std::pair<int, size_t>> seeds(earlier.size());
+  for (size_t i = 0; i < earlier.size(); ++i)
+  {
+    seeds[i] = { earlier[i].triangle, i };
+  }
   std::sort(seeds.begin(), seeds.end());
   std::vector<char> done(seeds.size(), 0); // on a piece walked already
+  bool closed = false;                     // the first piece is a loop: the section
+  double d[3];
   for (size_t i = 0; i < seeds.size(); ++i)
   {
-    if (done[i] || !plane.cuts(points, triangles[seeds[i]]))
+    if (done[i])
     {
       continue;
     }
-    const size_t from = walked.size();
-    if (walkCut(index, points, triangles, seeds[i], plane, accept, section, walked) && from == 0)
+    const CutTriangle& seed = earlier[seeds[i].second];
+    const unsigned sides = plane.sides(points, seed.vertices, d);
+    if (closed || sides == 0 || sides == 7)
     {
-      break;
+      others.push_back(seed);
+      others.back().sides = static_cast<unsigned char>(sides);
+      continue;
     }
+    const size_t from = walked.size();
+    closed = walkCut(index, points, triangles, seed.triangle, plane, accept, section, walked) && from == 0;
     for (size_t j = from; j < walked.size(); ++j)
     {
-      const auto found = std::lower_bound(seeds.begin(), seeds.end(), walked[j].triangle);
-      if (found != seeds.end() && *found == walked[j].triangle)
+      const auto found = std::lower_bound(seeds.begin(), seeds.end(), std::make_pair(walked[j].triangle, size_t(0)));
+      if (found != seeds.end() && found->first == walked[j].triangle)
       {
         done[found - seeds.begin()] = 1;
       }
-    }
-  }
-  others.clear();
-  std::vector<int> cut(walked.size());
-  std::transform(walked.begin(), walked.end(), cut.begin(), [](const CutTriangle& c) { return c.triangle; });
-  std::sort(cut.begin(), cut.end());
-  double d[3];
-  for (const auto& c : earlier)
-  {
-    if (!std::binary_search(cut.begin(), cut.end(), c.triangle))
-    {
-      others.push_back(c);
-      others.back().sides = static_cast<unsigned char>(plane.sides(points, c.vertices, d));
     }
   }
   return !walked.empty();
@@ -1017,19 +1067,17 @@ bool restMeasured(double area, double nearest)
 }
 }
 
-std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, const Pieces& pieces)
+std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayView<char> moved, const Pieces& pieces)
 {
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
   const auto& vertices = Binding.vertices();
   const size_t branches = Tree.branches().size();
   std::vector<double> movedFirst(branches, Infinity), movedLast(branches, -Infinity);
-  HugeVector<char> moved(vertices.size());
   std::mutex merging;
   parallelFor(vertices.size(), [&](size_t begin, size_t end) {
     std::vector<double> first(branches, Infinity), last(branches, -Infinity);
     for (size_t i = begin; i < end; ++i)
     {
-      moved[i] = after[i] != Mesh.points[i];
       if (vertices[i].branch >= 0 && moved[i])
       {
         first[vertices[i].branch] = std::min(first[vertices[i].branch], vertices[i].s);

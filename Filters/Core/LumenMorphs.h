@@ -99,8 +99,19 @@ HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh&
 HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
 
-/** Per triangle, 1 when a vertex of it is at a new place in `after`, else 0. */
-HugeVector<char> movedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after);
+/**
+ * vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`, those of
+ * its rest shape: computed again only at the vertices of the triangles `moved` (from
+ * movedTriangles), to the bit the same.
+ */
+HugeVector<Vec3> vertexNormals(
+  ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals);
+
+/** Per vertex, 1 when it is at a new place in `after`, else 0. */
+HugeVector<char> movedVertices(const SurfaceMesh& mesh, ArrayView<Vec3> after);
+
+/** Per triangle, 1 when a vertex of it moved (`movedVertices`, from movedVertices), else 0. */
+HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> movedVertices);
 
 /** The unit normal of each triangle at `points` (zero for a degenerate one). */
 HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);
@@ -262,7 +273,8 @@ public:
     std::vector<TreeLocation> where);
 
   /**
-   * One change per place; places away from every moved vertex keep 1. Not thread-safe. Each
+   * One change per place of the surface `after`, whose moved vertices are flagged in `moved`
+   * (from movedVertices); places away from every moved vertex keep 1. Not thread-safe. Each
    * place keeps the triangles its rest section cut, as long as all places together keep at most
    * four per surface triangle. Where none of their vertices moved the section is the rest one;
    * else the moved section reuses them: a loop is followed round, walking
@@ -274,7 +286,7 @@ public:
    * since takes that follow's or walk's triangles again (successive small changes of a morph
    * mostly do), to the bit the same section.
    */
-  std::vector<SectionChange> changes(ArrayView<Vec3> after, const Pieces& pieces = Pieces());
+  std::vector<SectionChange> changes(ArrayView<Vec3> after, ArrayView<char> moved, const Pieces& pieces = Pieces());
 
   /** @brief How the last `changes` found the moved sections it measured. */
   struct Counts

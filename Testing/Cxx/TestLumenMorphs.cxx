@@ -115,11 +115,11 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     s.areaReduction = p;
     s.width = 1.5;
     const auto after = applyStenosis(t.tree, t.binding, t.mesh, s);
-    const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(Vec3(0, 0, 10)) }).changes(after);
+    const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(Vec3(0, 0, 10)) }).changes(after, movedVertices(t.mesh, after));
     // The section between two rings meets vertices scaled slightly less: second order in the spacing.
     EXPECT_NEAR(changes[0].areaScale, 1.0 - p / 100.0, 5e-3 * (1.0 - p / 100.0));
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
-    const auto moved = movedTriangles(t.mesh, after);
+    const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
     EXPECT_EQ(turnedTriangles(t.mesh, after, moved), 0);
     HugeVector<char> expected(t.mesh.triangles.size(), 0); // every triangle with a vertex of the narrowed part
     for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
@@ -155,7 +155,7 @@ TEST(Sections, ChangesOnAnInwardFacingSurface)
     s.width = 1.5;
     const auto after = applyStenosis(t.tree, t.binding, t.mesh, s);
     SectionMonitor monitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(t.tree.position(0, 10.0)) });
-    const auto changes = monitor.changes(after);
+    const auto changes = monitor.changes(after, movedVertices(t.mesh, after));
     EXPECT_NEAR(changes[0].areaScale, 0.5, 5e-3) << inward;
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(0.5), 5e-3) << inward;
     const auto counts = monitor.lastCounts();
@@ -183,9 +183,9 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
     }
   }
   EXPECT_NEAR(largest, 0.7, 1e-12);
-  EXPECT_EQ(turnedTriangles(t.mesh, after, movedTriangles(t.mesh, after)), 0);
+  EXPECT_EQ(turnedTriangles(t.mesh, after, movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after))), 0);
   // The central section grows by about ((r + H) / r)^2 (normals are smoothed, so a little less).
-  const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(a.center) }).changes(after);
+  const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(a.center) }).changes(after, movedVertices(t.mesh, after));
   EXPECT_NEAR(changes[0].areaScale, std::pow(1.7, 2), 0.05 * std::pow(1.7, 2));
 }
 
@@ -215,7 +215,7 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
     }
   }
   const auto rest = triangleNormals(t.mesh.points, t.mesh.triangles);
-  const auto moved = movedTriangles(t.mesh, after);
+  const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
   HugeVector<Vec3> normals;
   const int counted = turnedTriangles(t.mesh, after, moved, &normals, &rest);
   int turned = 0;
@@ -238,6 +238,31 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
   EXPECT_LT(turned, std::count(moved.begin(), moved.end(), 1) / 2);
 }
 
+TEST(VertexNormals, FoundAgainAroundMovedTrianglesOnly)
+{
+  // A stenosis over the middle of a bent tube: the vertex normals taken from the rest shape's
+  // and found again only at the vertices of moved triangles are, to the bit, those found afresh.
+  auto t = tube(VesselShape::Curved);
+  StenosisParameters st;
+  st.center = { 0, 10.0 };
+  st.areaReduction = 60.0;
+  st.width = 1.0;
+  const auto after = applyStenosis(t.tree, t.binding, t.mesh, st);
+  const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
+  const auto rest = vertexNormals(t.mesh.points, t.mesh.triangles);
+  const auto afresh = vertexNormals(after, t.mesh.triangles);
+  const auto updated = vertexNormals(after, t.mesh.triangles, moved, rest);
+  ASSERT_EQ(updated.size(), afresh.size());
+  int turned = 0;
+  for (size_t i = 0; i < afresh.size(); ++i)
+  {
+    ASSERT_EQ(updated[i], afresh[i]) << i;
+    turned += (afresh[i] - rest[i]).norm() > 1e-2;
+  }
+  EXPECT_GT(turned, 100); // the narrowing's slopes tilted them
+  EXPECT_LT(turned, static_cast<int>(afresh.size()) / 2);
+}
+
 TEST(Sections, AreaOfATubeSection)
 {
   auto t = tube();
@@ -246,7 +271,7 @@ TEST(Sections, AreaOfATubeSection)
   {
     x = Vec3(2.0 * x.x(), 2.0 * x.y(), x.z());
   }
-  const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(Vec3(0, 0, 7.3)) }).changes(scaled);
+  const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(Vec3(0, 0, 7.3)) }).changes(scaled, movedVertices(t.mesh, scaled));
   EXPECT_NEAR(changes[0].areaScale, 4.0, 1e-9);
   EXPECT_NEAR(changes[0].radiusScale, 2.0, 1e-9);
 }
@@ -291,8 +316,8 @@ TEST(Sections, CutsWithNoVertexMovedKeepTheirRestSection)
     }
   }
   SectionMonitor skipping(t.tree, t.binding, t.mesh, where), measuring(t.tree, t.binding, t.mesh, where);
-  const auto kept = skipping.changes(narrowed);
-  const auto measured = measuring.changes(nudged);
+  const auto kept = skipping.changes(narrowed, movedVertices(t.mesh, narrowed));
+  const auto measured = measuring.changes(nudged, movedVertices(t.mesh, nudged));
   EXPECT_GT(skipping.lastCounts().unmoved, 8u);
   EXPECT_EQ(measuring.lastCounts().unmoved, 0u);
   const auto counts = measuring.lastCounts();
@@ -351,9 +376,9 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
          ArrayView<Vec3>(waved) })
   {
     SectionMonitor whole(t.tree, t.binding, t.mesh, where);
-    const auto walked = whole.changes(after);
+    const auto walked = whole.changes(after, movedVertices(t.mesh, after));
     SectionMonitor piece(t.tree, t.binding, t.mesh, where);
-    const auto spanning = piece.changes(after, SplitPieces());
+    const auto spanning = piece.changes(after, movedVertices(t.mesh, after), SplitPieces());
     int changed = 0;
     for (size_t k = 0; k < where.size(); ++k)
     {
@@ -417,10 +442,10 @@ TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
     for (const double amount : { 1.0 / 3.0, 1.0 / 3.0 + 1e-6, 1.0 / 3.0 + 2e-6, 0.6 })
     {
       const auto after = shiftedAlong(amount, waving);
-      const auto changes = monitor.changes(after);
+      const auto changes = monitor.changes(after, movedVertices(t.mesh, after));
       const auto counts = monitor.lastCounts();
       SectionMonitor fresh(t.tree, t.binding, t.mesh, where);
-      const auto measured = fresh.changes(after);
+      const auto measured = fresh.changes(after, movedVertices(t.mesh, after));
       for (size_t k = 0; k < where.size(); ++k)
       {
         EXPECT_EQ(changes[k].areaScale, measured[k].areaScale) << "s = " << where[k].s << ", " << amount;
