@@ -1151,8 +1151,8 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       const Plane plane(place.center, place.normal);
       // Usually no vertex of the rest cut crosses the plane: the same triangles are cut. Else, on a
       // whole surface, the cut moved along the wall: walk it from the rest cut's triangles still
-      // cut, or (moved off them all) as at rest. Else (split surfaces, or no loop around the
-      // place): every triangle spanning the place.
+      // cut, or (moved off them all) walk a loop as at rest. Else (split surfaces, or no loop
+      // around the place at rest either): every triangle spanning the place.
       PlaneSection now;
       auto inSpan = [&](int t) { return Index.spans(t, loc.branch, loc.s, WideSectionMargin * r); };
       size_t detours = 0;
@@ -1180,7 +1180,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       {
         ++Walked;
       }
-      else if (whole && walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked))
+      else if (whole && place.loop && walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked))
       {
         ++Walked;
         summed.clear();

@@ -280,8 +280,9 @@ public:
    * else the moved section reuses them: a loop is followed round, walking
    * only where vertices crossed the plane; another cut is taken again where no vertex crossed,
    * else walked from the triangles still cut, both ways along each piece until it closes or
-   * leaves the branch or the span. Where the wall moved off all of them it is walked as at rest;
-   * failing that (split surfaces, junctions) it is cut from every triangle spanning the place.
+   * leaves the branch or the span. Where the wall moved off all of them, a loop is walked as at
+   * rest; failing that (split surfaces, junctions: no loop at rest either) it is cut from every
+   * triangle spanning the place.
    * A place whose last follow or walk from its rest cut met triangles that all kept their sides
    * since takes that follow's or walk's triangles again (successive small changes of a morph
    * mostly do), to the bit the same section.
