@@ -456,14 +456,14 @@ int vtkVesselMorphFilter::RequestData(
     // Cell normals of a surface of triangles come out of the pass that looks for turned triangles.
     const bool withCellNormals = cellNormalsArray(surface) &&
       static_cast<vtkIdType>(model.Mesh.triangles.size()) == surface->GetNumberOfCells();
-    if (withCellNormals && model.RestTriangleNormals.empty())
+    if (model.RestTriangleNormals.empty())
     {
       this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
     }
     const auto movedPoints = vesselmorph::movedVertices(model.Mesh, points);
     const auto moved = vesselmorph::movedTriangles(model.Mesh.triangles, movedPoints);
-    const int folded = vesselmorph::turnedTriangles(model.Mesh, points, moved,
-      withCellNormals ? &this->Model->TriangleNormals : nullptr, withCellNormals ? &model.RestTriangleNormals : nullptr);
+    const int folded = vesselmorph::turnedTriangles(model.Mesh.triangles, points, moved, model.RestTriangleNormals,
+      withCellNormals ? &this->Model->TriangleNormals : nullptr);
     if (folded > 0)
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "

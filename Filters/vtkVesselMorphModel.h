@@ -34,8 +34,9 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
-  /** For a surface of triangles with cell normals: the rest shape's and the last update's (memory reused). */
+  /** The rest shape's triangle normals, found the first time a tool checks for turned triangles. */
   vesselmorph::HugeVector<vesselmorph::Vec3> RestTriangleNormals;
+  /** For a surface of triangles with cell normals: the last update's (memory reused). */
   vesselmorph::HugeVector<vesselmorph::Vec3> TriangleNormals;
   /** For a whole surface with point normals: the rest shape's vertex normals. */
   vesselmorph::HugeVector<vesselmorph::Vec3> RestVertexNormals;

@@ -360,15 +360,15 @@ HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tri
   return normals;
 }
 
-int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, ArrayView<char> moved,
-  HugeVector<Vec3>* normals, const HugeVector<Vec3>* restNormals)
+int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayView<char> moved,
+  ArrayView<Vec3> restNormals, HugeVector<Vec3>* normals)
 {
   if (normals)
   {
-    normals->resize(mesh.triangles.size()); // every one is written below
+    normals->resize(triangles.size()); // every one is written below
   }
   std::atomic<int> turned{ 0 };
-  parallelFor(mesh.triangles.size(), [&](size_t begin, size_t end) {
+  parallelFor(triangles.size(), [&](size_t begin, size_t end) {
     int count = 0;
     for (size_t t = begin; t < end; ++t)
     {
@@ -376,21 +376,16 @@ int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, ArrayView<ch
       {
         if (normals)
         {
-          (*normals)[t] = (*restNormals)[t];
+          (*normals)[t] = restNormals[t];
         }
         continue;
       }
-      const auto& tri = mesh.triangles[t];
+      const auto& tri = triangles[t];
       const Vec3 now = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
+      count += !(now.dot(restNormals[t]) > 0.0);
       if (normals)
       {
         (*normals)[t] = now.normalized();
-        count += !((*normals)[t].dot((*restNormals)[t]) > 0.0);
-      }
-      else
-      {
-        const Vec3 rest = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
-        count += !(now.dot(rest) > 0.0);
       }
     }
     turned += count;
@@ -604,8 +599,9 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
 }
 
 /**
- * @brief Where each triangle of a loop is in it: an open-addressing table (the loop visits a
- * triangle at most once), filled when a walk first needs to know whether it is back on the loop.
+ * @brief Where each triangle of a cut (a loop, or pieces) is in it: an open-addressing table (a
+ * cut holds a triangle at most once), filled when a walk first needs to know whether it is back
+ * on the cut.
  */
 class LoopPositions
 {
@@ -770,35 +766,30 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
 
 /**
  * The section walked from the triangles of an earlier cut that the plane still cuts: each piece
- * of the cut through them, both ways until it closes or `accept` refuses; a piece that closes
- * from the first of them is the section (as a loop at rest was). False when the plane cuts none.
- * `walked` receives the triangles cut, in order, and `others` the earlier ones that were not.
+ * of the cut through them (in the earlier cut's order), both ways until it closes or `accept`
+ * refuses; a piece that closes from the first of them is the section (as a loop at rest was).
+ * False when the plane cuts none. `walked` receives the triangles cut, in order, and `others`
+ * the earlier ones that were not; `positions` is scratch.
  */
 template <class Accept>
 bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   const std::vector<CutTriangle>& earlier, const Plane& plane, Accept&& accept, PlaneSection& section,
-  std::vector<CutTriangle>& walked, std::vector<CutTriangle>& others)
+  std::vector<CutTriangle>& walked, std::vector<CutTriangle>& others, LoopPositions& positions)
 {
   section = PlaneSection();
   walked.clear();
   others.clear();
-  // The earlier triangles by index (pieces are walked from the lowest still cut) and where each is.
-  std::vector<std::pair<int, size_t>> seeds(earlier.size());
-  for (size_t i = 0; i < earlier.size(); ++i)
-  {
-    seeds[i] = { earlier[i].triangle, i };
-  }
-  std::sort(seeds.begin(), seeds.end());
-  std::vector<char> done(seeds.size(), 0); // on a piece walked already
-  bool closed = false;                     // the first piece is a loop: the section
+  positions.fill(earlier);
+  std::vector<char> done(earlier.size(), 0); // on a piece walked already
+  bool closed = false;                       // the first piece is a loop: the section
   double d[3];
-  for (size_t i = 0; i < seeds.size(); ++i)
+  for (size_t i = 0; i < earlier.size(); ++i)
   {
     if (done[i])
     {
       continue;
     }
-    const CutTriangle& seed = earlier[seeds[i].second];
+    const CutTriangle& seed = earlier[i];
     const unsigned sides = plane.sides(points, seed.vertices, d);
     if (closed || sides == 0 || sides == 7)
     {
@@ -810,10 +801,9 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
     closed = walkCut(index, points, triangles, seed.triangle, plane, accept, section, walked) && from == 0;
     for (size_t j = from; j < walked.size(); ++j)
     {
-      const auto found = std::lower_bound(seeds.begin(), seeds.end(), std::make_pair(walked[j].triangle, size_t(0)));
-      if (found != seeds.end() && found->first == walked[j].triangle)
+      if (const std::int64_t k = positions.find(walked[j].triangle); k >= 0)
       {
-        done[found - seeds.begin()] = 1;
+        done[k] = 1;
       }
     }
   }
@@ -1176,7 +1166,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
           summed.clear(); // (the rest cut again: as quick to check)
         }
       }
-      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, summed, others))
+      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, summed, others, positions))
       {
         ++Walked;
       }

@@ -118,12 +118,12 @@ HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tri
 
 /**
  * How many of the triangles `moved` (from movedTriangles) turned over at `after`: their normal
- * by 90 degrees or more from the rest shape's (or degenerated). When `normals` is given it also
- * receives, in the same pass, every triangle's unit normal at `after`: computed for the moved
- * ones, taken from `restNormals` (triangleNormals of the rest shape, then required) for the others.
+ * by 90 degrees or more from the rest shape's, `restNormals` (from triangleNormals), or
+ * degenerated. When `normals` is given it also receives, in the same pass, every triangle's unit
+ * normal at `after`: computed for the moved ones, taken from `restNormals` for the others.
  */
-int turnedTriangles(const SurfaceMesh& mesh, ArrayView<Vec3> after, ArrayView<char> moved,
-  HugeVector<Vec3>* normals = nullptr, const HugeVector<Vec3>* restNormals = nullptr);
+int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayView<char> moved,
+  ArrayView<Vec3> restNormals, HugeVector<Vec3>* normals = nullptr);
 
 /**
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,

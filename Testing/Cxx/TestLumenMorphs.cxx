@@ -120,7 +120,7 @@ TEST(Stenosis, ScalesTheCentralSectionExactly)
     EXPECT_NEAR(changes[0].areaScale, 1.0 - p / 100.0, 5e-3 * (1.0 - p / 100.0));
     EXPECT_NEAR(changes[0].radiusScale, std::sqrt(1.0 - p / 100.0), 5e-3 * std::sqrt(1.0 - p / 100.0));
     const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
-    EXPECT_EQ(turnedTriangles(t.mesh, after, moved), 0);
+    EXPECT_EQ(turnedTriangles(t.mesh.triangles, after, moved, triangleNormals(t.mesh.points, t.mesh.triangles)), 0);
     HugeVector<char> expected(t.mesh.triangles.size(), 0); // every triangle with a vertex of the narrowed part
     for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
     {
@@ -183,7 +183,9 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
     }
   }
   EXPECT_NEAR(largest, 0.7, 1e-12);
-  EXPECT_EQ(turnedTriangles(t.mesh, after, movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after))), 0);
+  EXPECT_EQ(turnedTriangles(t.mesh.triangles, after, movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after)),
+              triangleNormals(t.mesh.points, t.mesh.triangles)),
+    0);
   // The central section grows by about ((r + H) / r)^2 (normals are smoothed, so a little less).
   const auto changes = SectionMonitor(t.tree, t.binding, t.mesh, { t.tree.closestPoint(a.center) }).changes(after, movedVertices(t.mesh, after));
   EXPECT_NEAR(changes[0].areaScale, std::pow(1.7, 2), 0.05 * std::pow(1.7, 2));
@@ -217,7 +219,7 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
   const auto rest = triangleNormals(t.mesh.points, t.mesh.triangles);
   const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
   HugeVector<Vec3> normals;
-  const int counted = turnedTriangles(t.mesh, after, moved, &normals, &rest);
+  const int counted = turnedTriangles(t.mesh.triangles, after, moved, rest, &normals);
   int turned = 0;
   for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
   {
@@ -233,7 +235,7 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
     turned += before.dot(now) <= 0.0;
   }
   EXPECT_EQ(counted, turned);
-  EXPECT_EQ(turnedTriangles(t.mesh, after, moved), turned); // counted the same without the normals
+  EXPECT_EQ(turnedTriangles(t.mesh.triangles, after, moved, rest), turned); // counted the same without the normals
   EXPECT_GT(turned, 20);
   EXPECT_LT(turned, std::count(moved.begin(), moved.end(), 1) / 2);
 }
