@@ -347,6 +347,16 @@ HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> m
   return moved;
 }
 
+namespace
+{
+/** n / |n|, zero for zero (one division: a sixth of the time of Eigen's three). */
+Vec3 unit(const Vec3& n)
+{
+  const double length2 = n.squaredNorm();
+  return length2 > 0.0 ? Vec3(n * (1.0 / std::sqrt(length2))) : Vec3::Zero();
+}
+}
+
 HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)
 {
   HugeVector<Vec3> normals(triangles.size());
@@ -354,7 +364,7 @@ HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tri
     for (size_t t = begin; t < end; ++t)
     {
       const auto& tri = triangles[t];
-      normals[t] = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]).normalized();
+      normals[t] = unit((points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]));
     }
   });
   return normals;
@@ -385,7 +395,7 @@ int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayV
       count += !(now.dot(restNormals[t]) > 0.0);
       if (normals)
       {
-        (*normals)[t] = now.normalized();
+        (*normals)[t] = unit(now);
       }
     }
     turned += count;
@@ -898,12 +908,14 @@ const SurfaceMesh& checkSectionLimits(const SurfaceMesh& mesh)
 SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh)
   : Binding(binding)
   , Mesh(checkSectionLimits(mesh))
+  , WallStart(tree.branches().size() + 1, 0)
   , Branches(tree.branches().size())
+  , Sorted(new std::once_flag[tree.branches().size()])
   , Neighbours(triangleNeighbours(mesh.triangles, mesh.points.size()))
 {
   const auto& vertices = binding.vertices();
-  // Calls visit(triangle, branch, span begin, span end) once for each branch a wall triangle
-  // touches (caps are not sections).
+  // Calls visit(triangle, branch) once for each branch a wall triangle touches (caps are not
+  // sections): a counting sort by branch, sizes then places.
   auto forEachBranch = [&](auto&& visit) {
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
     {
@@ -913,9 +925,7 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
       {
         if (v[0]->branch >= 0 && (v[0]->cap < 0 || v[1]->cap < 0 || v[2]->cap < 0))
         {
-          // The usual case: all three on one branch.
-          visit(static_cast<int>(t), v[0]->branch, std::min({ v[0]->s, v[1]->s, v[2]->s }),
-            std::max({ v[0]->s, v[1]->s, v[2]->s }));
+          visit(static_cast<int>(t), v[0]->branch); // the usual case: all three on one branch
         }
         continue;
       }
@@ -924,15 +934,17 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
         if (v[k]->cap < 0 && v[k]->branch >= 0 && !(k > 0 && v[0]->branch == v[k]->branch) &&
           !(k > 1 && v[1]->branch == v[k]->branch))
         {
-          double begin, end;
-          span(static_cast<int>(t), v[k]->branch, begin, end);
-          visit(static_cast<int>(t), v[k]->branch, begin, end);
+          visit(static_cast<int>(t), v[k]->branch);
         }
       }
     }
   };
-  // A counting sort into buckets of about four triangles each (sized by the branches' share of
-  // the tree's length): bucket sizes, then place.
+  forEachBranch([&](int, int b) { ++WallStart[b + 1]; });
+  std::partial_sum(WallStart.begin(), WallStart.end(), WallStart.begin());
+  Walls.resize(WallStart.back());
+  std::vector<size_t> next(WallStart.begin(), WallStart.end() - 1);
+  forEachBranch([&](int t, int b) { Walls[next[b]++] = t; });
+  // Buckets of about four triangles each, sized by the branches' share of the tree's length.
   double treeLength = 0.0;
   for (const auto& branch : tree.branches())
   {
@@ -943,32 +955,39 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
     auto& branch = Branches[b];
     const double length = tree.branches()[b].length();
     const double share = treeLength > 0.0 ? length / treeLength : 1.0;
-    const size_t buckets = std::max<size_t>(1, static_cast<size_t>(share * static_cast<double>(mesh.triangles.size()) / 4.0));
-    branch.inverseBucketWidth = length > 0.0 ? static_cast<double>(buckets) / length : 1.0;
-    branch.bucketStart.assign(buckets + 1, 0);
+    branch.count = std::max<size_t>(1, static_cast<size_t>(share * static_cast<double>(mesh.triangles.size()) / 4.0));
+    branch.inverseBucketWidth = length > 0.0 ? static_cast<double>(branch.count) / length : 1.0;
   }
-  forEachBranch([&](int, int b, double begin, double end) {
+}
+
+const SectionIndex::BranchBuckets& SectionIndex::buckets(int b) const
+{
+  std::call_once(Sorted[b], [&] {
+    // A counting sort of the branch's wall triangles by the bucket of their span's begin.
     auto& branch = Branches[b];
-    branch.widest = std::max(branch.widest, end - begin);
-    ++branch.bucketStart[bucket(b, begin) + 1];
+    const size_t first = WallStart[b], size = WallStart[b + 1] - first;
+    std::vector<double> begins(size), ends(size);
+    branch.bucketStart.assign(branch.count + 1, 0);
+    for (size_t i = 0; i < size; ++i)
+    {
+      span(Walls[first + i], b, begins[i], ends[i]);
+      branch.widest = std::max(branch.widest, ends[i] - begins[i]);
+      ++branch.bucketStart[bucket(branch, begins[i]) + 1];
+    }
+    std::partial_sum(branch.bucketStart.begin(), branch.bucketStart.end(), branch.bucketStart.begin());
+    std::vector<size_t> next(branch.bucketStart.begin(), branch.bucketStart.end() - 1);
+    branch.triangles.resize(size);
+    branch.begins.resize(size);
+    branch.ends.resize(size);
+    for (size_t i = 0; i < size; ++i)
+    {
+      const size_t k = next[bucket(branch, begins[i])]++;
+      branch.triangles[k] = Walls[first + i];
+      branch.begins[k] = begins[i];
+      branch.ends[k] = ends[i];
+    }
   });
-  std::vector<std::vector<size_t>> next(Branches.size());
-  for (size_t b = 0; b < Branches.size(); ++b)
-  {
-    auto& start = Branches[b].bucketStart;
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    next[b].assign(start.begin(), start.end() - 1);
-    Branches[b].triangles.resize(start.back());
-    Branches[b].begins.resize(start.back());
-    Branches[b].ends.resize(start.back());
-  }
-  forEachBranch([&](int t, int b, double begin, double end) {
-    auto& branch = Branches[b];
-    const size_t k = next[b][bucket(b, begin)]++;
-    branch.triangles[k] = t;
-    branch.begins[k] = begin;
-    branch.ends[k] = end;
-  });
+  return Branches[b];
 }
 
 void SectionIndex::span(int t, int b, double& begin, double& end) const
@@ -1002,20 +1021,12 @@ bool SectionIndex::spans(int t, int b, double s, double margin) const
   return wall && before && after;
 }
 
-size_t SectionIndex::bucket(int b, double s) const
-{
-  const auto& branch = Branches[b];
-  const double k = std::floor(s * branch.inverseBucketWidth);
-  const size_t last = branch.bucketStart.size() - 2;
-  return k <= 0.0 ? 0 : std::min(last, static_cast<size_t>(k));
-}
-
 void SectionIndex::triangles(int b, double s, double margin, std::vector<int>& out) const
 {
   out.clear();
-  const auto& branch = Branches[b];
+  const auto& branch = buckets(b);
   const double lo = s - branch.widest - margin, hi = s + margin;
-  const size_t first = branch.bucketStart[bucket(b, lo)], last = branch.bucketStart[bucket(b, hi) + 1];
+  const size_t first = branch.bucketStart[bucket(branch, lo)], last = branch.bucketStart[bucket(branch, hi) + 1];
   for (size_t k = first; k < last; ++k)
   {
     if (branch.begins[k] >= lo && branch.begins[k] <= hi && branch.ends[k] >= s - margin)

@@ -5,8 +5,12 @@
 #include "Pieces.h"
 #include "SurfaceBinding.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace vesselmorph
@@ -129,8 +133,9 @@ int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayV
  * @brief The wall triangles of each branch bucketed by where their arc-length span on it begins,
  * and the triangles across each triangle's edges: the triangles that a section plane normal to
  * the centerline can cut at a place are those spanning it, and its section loop is found by
- * walking from one cut triangle to the next. Built once per surface binding, in linear time;
- * holds references to both.
+ * walking from one cut triangle to the next. Built once per surface binding, in linear time (a
+ * branch's buckets when first asked for: a morph is measured on few branches); holds references
+ * to both. Queries are safe from many threads.
  */
 class SectionIndex
 {
@@ -152,27 +157,37 @@ public:
 private:
   /** Arc-length span of triangle t on branch b (over its vertices bound to b). */
   void span(int t, int b, double& begin, double& end) const;
-  size_t bucket(int b, double s) const;
-
-  const SurfaceBinding& Binding;
-  const SurfaceMesh& Mesh;
   struct BranchBuckets
   {
     HugeVector<int> triangles;       // by bucket of the span's begin, then by index
     HugeVector<double> begins, ends; // each one's span on the branch
     std::vector<size_t> bucketStart; // triangles of bucket k: [bucketStart[k], bucketStart[k + 1])
+    size_t count = 1;                // of buckets
     double inverseBucketWidth = 1.0;
     double widest = 0.0; // the longest span
   };
-  std::vector<BranchBuckets> Branches;
+  /** Branch b's buckets, sorted from its wall triangles the first time they are asked for. */
+  const BranchBuckets& buckets(int b) const;
+  static size_t bucket(const BranchBuckets& branch, double s)
+  {
+    const double k = std::floor(s * branch.inverseBucketWidth);
+    return k <= 0.0 ? 0 : std::min(branch.count - 1, static_cast<size_t>(k));
+  }
+
+  const SurfaceBinding& Binding;
+  const SurfaceMesh& Mesh;
+  std::vector<size_t> WallStart; // branch b's wall triangles: Walls[WallStart[b], WallStart[b + 1])
+  HugeVector<int> Walls;         // by branch, then by index (one for each branch a triangle touches)
+  mutable std::vector<BranchBuckets> Branches;
+  std::unique_ptr<std::once_flag[]> Sorted; // one per branch
   HugeVector<std::array<int, 3>> Neighbours;
 };
 
 template <class Accept>
 int SectionIndex::findTriangle(int b, double s, double margin, Accept&& accept) const
 {
-  const auto& branch = Branches[b];
-  const size_t at = bucket(b, s), lowest = bucket(b, s - margin), highest = bucket(b, s + margin);
+  const auto& branch = buckets(b);
+  const size_t at = bucket(branch, s), lowest = bucket(branch, s - margin), highest = bucket(branch, s + margin);
   auto search = [&](size_t k) {
     for (size_t i = branch.bucketStart[k]; i < branch.bucketStart[k + 1]; ++i)
     {
