@@ -455,11 +455,21 @@ struct Plane
 };
 
 /**
+ * What a section adds up: its area and nearest wall distance, or also what tells whether it
+ * closes round the centre (gap, perimeter and ray crossings), which only finding a loop asks.
+ */
+enum class Measure
+{
+  AreaAndNearest,
+  WithClosure
+};
+
+/**
  * Adds the cut of triangle `tri` (its vertices at signed distances d from the plane) to a
  * section; `crossed` receives the two edges the plane crosses (k: from tri[k] to tri[k + 1]).
  * False when the plane misses the triangle.
  */
-template <class Vertices>
+template <Measure What, class Vertices>
 bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, const double d[3], const Plane& plane,
   int crossed[2])
 {
@@ -491,9 +501,12 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, 
                cz = c0.x() * c1.y() - c0.y() * c1.x();
   section.area += 0.5 * ((cx * n.x() + cy * n.y()) + cz * n.z());
   const Vec3 ab = crossing[1] - crossing[0];
-  section.gap += ab;
   const double length2 = ab.squaredNorm();
-  section.perimeter += std::sqrt(length2);
+  if constexpr (What == Measure::WithClosure)
+  {
+    section.gap += ab;
+    section.perimeter += std::sqrt(length2);
+  }
   // The segment's nearest point to the centre, only where it can beat the nearest so far: along
   // the segment the squared distance falls at most length^2 / 4 below its smaller end's.
   const double end2 = std::min(c0.squaredNorm(), c1.squaredNorm());
@@ -502,11 +515,14 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, 
     const double u = length2 > 0.0 ? std::clamp(-c0.dot(ab) / length2, 0.0, 1.0) : 0.0;
     section.nearest = std::min(section.nearest, (c0 + u * ab).norm());
   }
-  const double y0 = c0.dot(plane.side), y1 = c1.dot(plane.side);
-  if ((y0 >= 0.0) != (y1 >= 0.0))
+  if constexpr (What == Measure::WithClosure)
   {
-    const double x0 = c0.dot(plane.ray), x1 = c1.dot(plane.ray);
-    section.rayCrossings += x0 + (x1 - x0) * y0 / (y0 - y1) > 0.0;
+    const double y0 = c0.dot(plane.side), y1 = c1.dot(plane.side);
+    if ((y0 >= 0.0) != (y1 >= 0.0))
+    {
+      const double x0 = c0.dot(plane.ray), x1 = c1.dot(plane.ray);
+      section.rayCrossings += x0 + (x1 - x0) * y0 / (y0 - y1) > 0.0;
+    }
   }
   return true;
 }
@@ -518,10 +534,8 @@ CutTriangle cutTriangle(int t, const Triangle& tri, unsigned above)
     static_cast<unsigned char>(above) };
 }
 
-/**
- * Area and nearest wall distance of a plane section of some triangles; `cut`, when given,
- * receives those the plane cuts.
- */
+/** The plane section of some triangles; `cut`, when given, receives those the plane cuts. */
+template <Measure What>
 PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles, const std::vector<int>& selected,
   const Plane& plane, std::vector<CutTriangle>* cut = nullptr)
 {
@@ -531,7 +545,7 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   for (int t : selected)
   {
     const unsigned above = plane.sides(points, triangles[t], d);
-    if (addCut(section, points, triangles[t], d, plane, crossed) && cut)
+    if (addCut<What>(section, points, triangles[t], d, plane, crossed) && cut)
     {
       cut->push_back(cutTriangle(t, triangles[t], above));
     }
@@ -540,9 +554,9 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
 }
 
 /**
- * The section cut from the triangles of an earlier cut, when each still has its vertices on the
- * same sides of the plane (so that the plane crosses the same edges: the same chain of
- * triangles). False, with `section` undefined, when one has not.
+ * The section (area and nearest wall) cut from the triangles of an earlier cut, when each still
+ * has its vertices on the same sides of the plane (so that the plane crosses the same edges: the
+ * same chain of triangles). False, with `section` undefined, when one has not.
  */
 bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
   const Plane& plane, PlaneSection& section)
@@ -556,7 +570,7 @@ bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
     {
       return false;
     }
-    addCut(section, points, cut.vertices, d, plane, crossed);
+    addCut<Measure::AreaAndNearest>(section, points, cut.vertices, d, plane, crossed);
   }
   return !earlier.empty();
 }
@@ -567,14 +581,14 @@ bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
  * until back at the seed; adds the triangles to `section` and to `cut`. True when it came back:
  * the piece of the cut is a loop.
  */
-template <class Accept>
+template <Measure What, class Accept>
 bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles, int seed,
   const Plane& plane, Accept&& accept, PlaneSection& section, std::vector<CutTriangle>& cut)
 {
   int crossed[2];
   double d[3];
   unsigned above = plane.sides(points, triangles[seed], d);
-  if (!accept(seed) || !addCut(section, points, triangles[seed], d, plane, crossed))
+  if (!accept(seed) || !addCut<What>(section, points, triangles[seed], d, plane, crossed))
   {
     return false;
   }
@@ -597,7 +611,7 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
       }
       const auto& tri = triangles[next];
       above = plane.sides(points, tri, d);
-      addCut(section, points, tri, d, plane, crossed); // (entered across a crossed edge: it is cut)
+      addCut<What>(section, points, tri, d, plane, crossed); // (entered across a crossed edge: it is cut)
       cut.push_back(cutTriangle(next, tri, above));
       // Leave by the other crossed edge than the one entered by, (a, b).
       const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
@@ -700,7 +714,7 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
   {
     if (kept[i])
     {
-      addCut(section, points, loop[i].vertices, &distances[3 * i], plane, crossed);
+      addCut<Measure::AreaAndNearest>(section, points, loop[i].vertices, &distances[3 * i], plane, crossed);
       summed.push_back(loop[i]);
       ++done;
       continue;
@@ -757,7 +771,7 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
       }
       double d[3];
       const unsigned sides = plane.sides(points, triangles[next], d);
-      addCut(section, points, triangles[next], d, plane, crossed); // (entered across a crossed edge: it is cut)
+      addCut<Measure::AreaAndNearest>(section, points, triangles[next], d, plane, crossed); // (entered across a crossed edge: it is cut)
       const auto& tri = triangles[next];
       summed.push_back(cutTriangle(next, tri, sides));
       const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
@@ -808,7 +822,8 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
       continue;
     }
     const size_t from = walked.size();
-    closed = walkCut(index, points, triangles, seed.triangle, plane, accept, section, walked) && from == 0;
+    closed = walkCut<Measure::AreaAndNearest>(index, points, triangles, seed.triangle, plane, accept, section, walked) &&
+      from == 0;
     for (size_t j = from; j < walked.size(); ++j)
     {
       if (const std::int64_t k = positions.find(walked[j].triangle); k >= 0)
@@ -844,7 +859,7 @@ bool walkedSection(const VesselTree& tree, const SectionIndex& index, ArrayView<
       }
       section = PlaneSection();
       loop.clear();
-      return walkCut(index, points, triangles, seed, plane, inSpan, section, loop) && section.closed() &&
+      return walkCut<Measure::WithClosure>(index, points, triangles, seed, plane, inSpan, section, loop) && section.closed() &&
         section.surroundsCenter();
     }
   }
@@ -875,7 +890,7 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
       place.margin = margin * r;
       index.triangles(branch, s, place.margin, spanning);
       place.cut.clear();
-      section = planeSection(points, triangles, spanning, plane, &place.cut);
+      section = planeSection<Measure::WithClosure>(points, triangles, spanning, plane, &place.cut);
       return section.closed();
     };
     // (a loop walked that left the branch or the span would leave a narrower span too)
@@ -1191,7 +1206,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
         ++Spanning;
         summed.clear();
         Index.triangles(loc.branch, loc.s, place.margin, spanning);
-        now = planeSection(after, Mesh.triangles, spanning, plane);
+        now = planeSection<Measure::AreaAndNearest>(after, Mesh.triangles, spanning, plane);
       }
       newArea[k] = now.area, newNearest[k] = now.nearest;
     }

@@ -235,7 +235,10 @@ struct SectionChange
   double areaScale = 1.0;   // section area
 };
 
-/** @brief A plane section of some wall triangles. */
+/**
+ * @brief A plane section of some wall triangles: its area and nearest wall, and (added up only
+ * where a loop round the centre is looked for) what tells whether it is one.
+ */
 struct PlaneSection
 {
   double area = 0.0;
