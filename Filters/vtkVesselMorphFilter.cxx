@@ -62,10 +62,10 @@ vtkDataArray* cellNormalsArray(vtkPolyData* surface)
 }
 
 /**
- * Replaces point and cell normal arrays, when the input has them, by ones of the new shape;
- * `triangleNormals` are the new shape's triangle normals when its cells are the triangles
- * (from turnedTriangles). On a whole surface the point normals are found again only around the
- * triangles `moved`, from those of the rest shape (`model`'s, found the first time).
+ * Replaces point and cell normal arrays, when the input has them, by ones of the new shape:
+ * those of the rest shape (`model`'s) but around the triangles `moved`. Cells that are the
+ * triangles take the moved ones' normals from turnedTriangles (`model`'s TriangleNormals); the
+ * point normals of a whole surface are found again around them (the rest ones the first time).
  */
 void recomputeNormals(vtkPolyData* output, vtkVesselMorphModel& model, vesselmorph::ArrayView<Eigen::Vector3d> points,
   vesselmorph::ArrayView<char> moved)
@@ -101,7 +101,8 @@ void recomputeNormals(vtkPolyData* output, vtkVesselMorphModel& model, vesselmor
     if (static_cast<vtkIdType>(mesh.triangles.size()) == cells)
     {
       // Only triangles: cell c is triangle c.
-      array = vectorArrayLike(cellNormals, cells, [&](vtkIdType c) { return model.TriangleNormals[c]; });
+      array = vectorArrayLike(cellNormals, cells,
+        [&](vtkIdType c) { return moved[c] ? model.TriangleNormals[c] : model.RestTriangleNormals[c]; });
     }
     else
     {

@@ -375,7 +375,7 @@ int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayV
 {
   if (normals)
   {
-    normals->resize(triangles.size()); // every one is written below
+    normals->resize(triangles.size()); // (the moved ones are written below)
   }
   std::atomic<int> turned{ 0 };
   parallelFor(triangles.size(), [&](size_t begin, size_t end) {
@@ -384,10 +384,6 @@ int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayV
     {
       if (!moved[t])
       {
-        if (normals)
-        {
-          (*normals)[t] = restNormals[t];
-        }
         continue;
       }
       const auto& tri = triangles[t];

@@ -123,8 +123,8 @@ HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> tri
 /**
  * How many of the triangles `moved` (from movedTriangles) turned over at `after`: their normal
  * by 90 degrees or more from the rest shape's, `restNormals` (from triangleNormals), or
- * degenerated. When `normals` is given it also receives, in the same pass, every triangle's unit
- * normal at `after`: computed for the moved ones, taken from `restNormals` for the others.
+ * degenerated. When `normals` is given (sized to the triangles) it also receives, in the same
+ * pass, the unit normal at `after` of each moved triangle; the others' (restNormals') are left.
  */
 int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayView<char> moved,
   ArrayView<Vec3> restNormals, HugeVector<Vec3>* normals = nullptr);

@@ -227,10 +227,9 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
     auto cross = [&](ArrayView<Vec3> x) { return Vec3((x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]])); };
     const Vec3 before = cross(t.mesh.points), now = cross(after);
     ASSERT_NEAR((rest[k] - before.normalized()).norm(), 0.0, 1e-15) << k;
-    ASSERT_NEAR((normals[k] - now.normalized()).norm(), 0.0, 1e-12) << k;
-    if (!moved[k])
+    if (moved[k])
     {
-      ASSERT_EQ(normals[k], rest[k]) << k;
+      ASSERT_NEAR((normals[k] - now.normalized()).norm(), 0.0, 1e-12) << k;
     }
     turned += before.dot(now) <= 0.0;
   }

@@ -100,4 +100,14 @@ for p in (50, 70):
     vt.check(float(np.abs(np.asarray(real_before.CellData["Normals"]) - normals).max()) > 0.01,
              "SimVascular demo: the narrowing turned some cell normals")
 
+# The same filter moved along the aorta: the triangles narrowed first are back at rest, with the
+# rest shape's normals, and the newly narrowed ones have theirs.
+rs.Center = list(rp[k + len(rp) // 8])
+out = vt.fetch(rs, 0)
+points, tris = np.asarray(out.Points), vt.triangles(out)
+expected = np.cross(points[tris[:, 1]] - points[tris[:, 0]], points[tris[:, 2]] - points[tris[:, 0]])
+expected /= np.linalg.norm(expected, axis=1)[:, None]
+vt.check_close(float(np.abs(np.asarray(out.CellData["Normals"]) - expected).max()), 0.0, 1e-4,
+               "SimVascular demo: cell normals after the stenosis moved")
+
 vt.finish()
