@@ -919,42 +919,38 @@ const SurfaceMesh& checkSectionLimits(const SurfaceMesh& mesh)
 SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh)
   : Binding(binding)
   , Mesh(checkSectionLimits(mesh))
-  , WallStart(tree.branches().size() + 1, 0)
+  , Walls(tree.branches().size())
   , Branches(tree.branches().size())
   , Sorted(new std::once_flag[tree.branches().size()])
   , Neighbours(triangleNeighbours(mesh.triangles, mesh.points.size()))
 {
+  // Each branch's wall triangles with their spans on it (caps are not sections), in one pass.
   const auto& vertices = binding.vertices();
-  // Calls visit(triangle, branch) once for each branch a wall triangle touches (caps are not
-  // sections): a counting sort by branch, sizes then places.
-  auto forEachBranch = [&](auto&& visit) {
-    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    const auto& tri = mesh.triangles[t];
+    const VertexBinding* v[3] = { &vertices[tri[0]], &vertices[tri[1]], &vertices[tri[2]] };
+    if (v[0]->branch == v[1]->branch && v[1]->branch == v[2]->branch)
     {
-      const auto& tri = mesh.triangles[t];
-      const VertexBinding* v[3] = { &vertices[tri[0]], &vertices[tri[1]], &vertices[tri[2]] };
-      if (v[0]->branch == v[1]->branch && v[1]->branch == v[2]->branch)
+      if (v[0]->branch >= 0 && (v[0]->cap < 0 || v[1]->cap < 0 || v[2]->cap < 0))
       {
-        if (v[0]->branch >= 0 && (v[0]->cap < 0 || v[1]->cap < 0 || v[2]->cap < 0))
-        {
-          visit(static_cast<int>(t), v[0]->branch); // the usual case: all three on one branch
-        }
-        continue;
+        // The usual case: all three on one branch.
+        Walls[v[0]->branch].push_back({ static_cast<int>(t), std::min({ v[0]->s, v[1]->s, v[2]->s }),
+          std::max({ v[0]->s, v[1]->s, v[2]->s }) });
       }
-      for (int k = 0; k < 3; ++k)
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (v[k]->cap < 0 && v[k]->branch >= 0 && !(k > 0 && v[0]->branch == v[k]->branch) &&
+        !(k > 1 && v[1]->branch == v[k]->branch))
       {
-        if (v[k]->cap < 0 && v[k]->branch >= 0 && !(k > 0 && v[0]->branch == v[k]->branch) &&
-          !(k > 1 && v[1]->branch == v[k]->branch))
-        {
-          visit(static_cast<int>(t), v[k]->branch);
-        }
+        Wall wall{ static_cast<int>(t), 0.0, 0.0 };
+        span(wall.triangle, v[k]->branch, wall.begin, wall.end);
+        Walls[v[k]->branch].push_back(wall);
       }
     }
-  };
-  forEachBranch([&](int, int b) { ++WallStart[b + 1]; });
-  std::partial_sum(WallStart.begin(), WallStart.end(), WallStart.begin());
-  Walls.resize(WallStart.back());
-  std::vector<size_t> next(WallStart.begin(), WallStart.end() - 1);
-  forEachBranch([&](int t, int b) { Walls[next[b]++] = t; });
+  }
   // Buckets of about four triangles each, sized by the branches' share of the tree's length.
   double treeLength = 0.0;
   for (const auto& branch : tree.branches())
@@ -974,29 +970,29 @@ SectionIndex::SectionIndex(const VesselTree& tree, const SurfaceBinding& binding
 const SectionIndex::BranchBuckets& SectionIndex::buckets(int b) const
 {
   std::call_once(Sorted[b], [&] {
-    // A counting sort of the branch's wall triangles by the bucket of their span's begin.
+    // A counting sort of the branch's wall triangles by the bucket of their span's begin (in
+    // index order within a bucket); the unsorted list is then let go.
     auto& branch = Branches[b];
-    const size_t first = WallStart[b], size = WallStart[b + 1] - first;
-    std::vector<double> begins(size), ends(size);
+    auto& walls = Walls[b];
     branch.bucketStart.assign(branch.count + 1, 0);
-    for (size_t i = 0; i < size; ++i)
+    for (const auto& wall : walls)
     {
-      span(Walls[first + i], b, begins[i], ends[i]);
-      branch.widest = std::max(branch.widest, ends[i] - begins[i]);
-      ++branch.bucketStart[bucket(branch, begins[i]) + 1];
+      branch.widest = std::max(branch.widest, wall.end - wall.begin);
+      ++branch.bucketStart[bucket(branch, wall.begin) + 1];
     }
     std::partial_sum(branch.bucketStart.begin(), branch.bucketStart.end(), branch.bucketStart.begin());
     std::vector<size_t> next(branch.bucketStart.begin(), branch.bucketStart.end() - 1);
-    branch.triangles.resize(size);
-    branch.begins.resize(size);
-    branch.ends.resize(size);
-    for (size_t i = 0; i < size; ++i)
+    branch.triangles.resize(walls.size());
+    branch.begins.resize(walls.size());
+    branch.ends.resize(walls.size());
+    for (const auto& wall : walls)
     {
-      const size_t k = next[bucket(branch, begins[i])]++;
-      branch.triangles[k] = Walls[first + i];
-      branch.begins[k] = begins[i];
-      branch.ends[k] = ends[i];
+      const size_t k = next[bucket(branch, wall.begin)]++;
+      branch.triangles[k] = wall.triangle;
+      branch.begins[k] = wall.begin;
+      branch.ends[k] = wall.end;
     }
+    std::vector<Wall>().swap(walls);
   });
   return Branches[b];
 }

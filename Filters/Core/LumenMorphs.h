@@ -166,7 +166,7 @@ private:
     double inverseBucketWidth = 1.0;
     double widest = 0.0; // the longest span
   };
-  /** Branch b's buckets, sorted from its wall triangles the first time they are asked for. */
+  /** Branch b's buckets, sorted from its Walls the first time they are asked for. */
   const BranchBuckets& buckets(int b) const;
   static size_t bucket(const BranchBuckets& branch, double s)
   {
@@ -176,8 +176,12 @@ private:
 
   const SurfaceBinding& Binding;
   const SurfaceMesh& Mesh;
-  std::vector<size_t> WallStart; // branch b's wall triangles: Walls[WallStart[b], WallStart[b + 1])
-  HugeVector<int> Walls;         // by branch, then by index (one for each branch a triangle touches)
+  struct Wall
+  {
+    int triangle;
+    double begin, end; // its span on the branch
+  };
+  mutable std::vector<std::vector<Wall>> Walls; // each branch's, by index, until its buckets are sorted
   mutable std::vector<BranchBuckets> Branches;
   std::unique_ptr<std::once_flag[]> Sorted; // one per branch
   HugeVector<std::array<int, 3>> Neighbours;
