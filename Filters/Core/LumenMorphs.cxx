@@ -349,7 +349,7 @@ HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> m
 
 namespace
 {
-/** n / |n|, zero for zero (one division: a sixth of the time of Eigen's three). */
+/** n / |n|, zero for zero (one division where Eigen's normalized() takes three). */
 Vec3 unit(const Vec3& n)
 {
   const double length2 = n.squaredNorm();
@@ -1173,20 +1173,25 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       {
         ++Repeated;
       }
-      else if (place.loop
-          ? followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions, summed, others)
-          : sameCut(after, place.cut, plane, now))
+      else if (!place.loop && sameCut(after, place.cut, plane, now))
+      {
+        ++Followed;
+        summed.clear(); // (the rest cut again: as quick to check)
+      }
+      else if (place.loop && followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions, summed, others))
       {
         ++Followed;
         Detours += detours;
-        if (!place.loop)
-        {
-          summed.clear(); // (the rest cut again: as quick to check)
-        }
       }
-      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, summed, others, positions))
+      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, walked, others, positions))
       {
         ++Walked;
+        if (place.loop)
+        {
+          // The failed follow's triangles decided too that the section is walked.
+          others.insert(others.end(), summed.begin(), summed.end());
+        }
+        summed.swap(walked);
       }
       else if (whole && place.loop && walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked))
       {

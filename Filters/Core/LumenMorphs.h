@@ -298,7 +298,8 @@ public:
    * One change per place of the surface `after`, whose moved vertices are flagged in `moved`
    * (from movedVertices); places away from every moved vertex keep 1. Not thread-safe. Each
    * place keeps the triangles its rest section cut, as long as all places together keep at most
-   * four per surface triangle. Where none of their vertices moved the section is the rest one;
+   * four per surface triangle (and its last moved section's, about as many). Where none of their
+   * vertices moved the section is the rest one;
    * else the moved section reuses them: a loop is followed round, walking
    * only where vertices crossed the plane; another cut is taken again where no vertex crossed,
    * else walked from the triangles still cut, both ways along each piece until it closes or

@@ -470,3 +470,63 @@ TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
   }
   EXPECT_GT(walkedOrDetoured, where.size() / 2);
 }
+
+TEST(Sections, SuccessiveMorphsMeasureAsAfresh)
+{
+  // An aneurysm growing and a stenosis closing by small and large steps on one monitor, the wall
+  // also waving along the vessel (so that vertices cross the planes): its sections are followed
+  // with detours and repeated in turn, and each change is, to the bit, a new monitor's.
+  auto t = tube(VesselShape::Curved);
+  std::vector<TreeLocation> where;
+  for (double s = 0.5; s < 20.0; s += 0.25)
+  {
+    where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
+  }
+  const auto normals = outwardWallNormals(t.tree, t.binding, t.mesh);
+  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0;
+  SectionMonitor monitor(t.tree, t.binding, t.mesh, where);
+  SectionMonitor::Counts seen;
+  for (int step = 0; step < 24; ++step)
+  {
+    const double amount = 0.05 * (step % 12) + (step % 3 == 1 ? 1e-7 : 0.0);
+    HugeVector<Vec3> after;
+    if (step < 12)
+    {
+      AneurysmParameters a;
+      a.center = t.tree.position(0, 9.0);
+      a.radius = 3.0;
+      a.height = 0.1 + amount;
+      after = applyAneurysm(t.binding, t.mesh, normals, a);
+    }
+    else
+    {
+      StenosisParameters st;
+      st.center = { 0, 11.0 };
+      st.areaReduction = 20.0 + 100.0 * amount;
+      st.width = 1.0;
+      after = applyStenosis(t.tree, t.binding, t.mesh, st);
+    }
+    for (size_t i = 0; i < after.size(); ++i)
+    {
+      const auto& v = t.binding.vertices()[i];
+      const double angle = 2.0 * 3.14159265358979 * static_cast<double>(i % 48) / 48.0; // (rings of 48)
+      if (v.cap < 0)
+      {
+        after[i] += 2.0 * amount * ringSpacing * std::sin(3.0 * angle) * t.tree.tangent(v.branch, v.s);
+      }
+    }
+    const auto moved = movedVertices(t.mesh, after);
+    const auto changes = monitor.changes(after, moved);
+    const auto counts = monitor.lastCounts();
+    seen.repeated += counts.repeated, seen.detours += counts.detours;
+    SectionMonitor fresh(t.tree, t.binding, t.mesh, where);
+    const auto measured = fresh.changes(after, moved);
+    for (size_t k = 0; k < where.size(); ++k)
+    {
+      ASSERT_EQ(changes[k].areaScale, measured[k].areaScale) << "step " << step << ", s = " << where[k].s;
+      ASSERT_EQ(changes[k].radiusScale, measured[k].radiusScale) << "step " << step << ", s = " << where[k].s;
+    }
+  }
+  EXPECT_GT(seen.repeated, where.size());
+  EXPECT_GT(seen.detours, where.size());
+}
