@@ -50,6 +50,26 @@ Tube tube(VesselShape shape = VesselShape::Straight, bool inward = false)
   t.binding = SurfaceBinding::bind(t.tree, t.mesh);
   return t;
 }
+
+/**
+ * Moves the tube's wall vertices along the vessel by `spacings` of its ring spacing, all round
+ * or (`waving`) by sin(3 theta) of that, three waves round each ring of 48: vertices cross the
+ * section planes.
+ */
+void shiftAlong(const Tube& t, HugeVector<Vec3>& points, double spacings, bool waving)
+{
+  const double pi = 3.14159265358979;
+  const double ringSpacing = 2.0 * pi / 48.0;
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const auto& v = t.binding.vertices()[i];
+    if (v.cap < 0)
+    {
+      const double angle = 2.0 * pi * static_cast<double>(i % 48) / 48.0;
+      points[i] += spacings * ringSpacing * (waving ? std::sin(3.0 * angle) : 1.0) * t.tree.tangent(v.branch, v.s);
+    }
+  }
+}
 }
 
 TEST(StenosisProfile, ExactAtTheCentreAndOneBeyondTheSupport)
@@ -358,19 +378,10 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
   st.center = { 0, 13.0 };
   st.areaReduction = 70.0;
   st.width = 1.0;
-  // Shifted along: by a third of the ring spacing, all round or waving (three times round).
-  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0;
-  std::vector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end()), waved = shifted;
-  for (size_t i = 0; i < shifted.size(); ++i)
-  {
-    const auto& v = t.binding.vertices()[i];
-    if (v.cap < 0)
-    {
-      const double angle = 2.0 * 3.14159265358979 * static_cast<double>(i % 48) / 48.0; // (rings of 48)
-      shifted[i] += (ringSpacing / 3.0) * t.tree.tangent(v.branch, v.s);
-      waved[i] += (ringSpacing / 3.0) * std::sin(3.0 * angle) * t.tree.tangent(v.branch, v.s);
-    }
-  }
+  // Shifted along: by a third of the ring spacing, all round or waving.
+  HugeVector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end()), waved = shifted;
+  shiftAlong(t, shifted, 1.0 / 3.0, false);
+  shiftAlong(t, waved, 1.0 / 3.0, true);
   const HugeVector<Vec3> aneurysm = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
   const HugeVector<Vec3> stenosis = applyStenosis(t.tree, t.binding, t.mesh, st);
   for (const ArrayView<Vec3> after : { ArrayView<Vec3>(aneurysm), ArrayView<Vec3>(stenosis), ArrayView<Vec3>(shifted),
@@ -422,18 +433,9 @@ TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
   {
     where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
   }
-  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0;
   auto shiftedAlong = [&](double amount, bool waving) {
     HugeVector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end());
-    for (size_t i = 0; i < shifted.size(); ++i)
-    {
-      const auto& v = t.binding.vertices()[i];
-      const double angle = 2.0 * 3.14159265358979 * static_cast<double>(i % 48) / 48.0; // (rings of 48)
-      if (v.cap < 0)
-      {
-        shifted[i] += amount * ringSpacing * (waving ? std::sin(3.0 * angle) : 1.0) * t.tree.tangent(v.branch, v.s);
-      }
-    }
+    shiftAlong(t, shifted, amount, waving);
     return shifted;
   };
   SectionMonitor monitor(t.tree, t.binding, t.mesh, where);
@@ -483,7 +485,6 @@ TEST(Sections, SuccessiveMorphsMeasureAsAfresh)
     where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
   }
   const auto normals = outwardWallNormals(t.tree, t.binding, t.mesh);
-  const double ringSpacing = 2.0 * 3.14159265358979 / 48.0;
   SectionMonitor monitor(t.tree, t.binding, t.mesh, where);
   SectionMonitor::Counts seen;
   for (int step = 0; step < 24; ++step)
@@ -506,15 +507,7 @@ TEST(Sections, SuccessiveMorphsMeasureAsAfresh)
       st.width = 1.0;
       after = applyStenosis(t.tree, t.binding, t.mesh, st);
     }
-    for (size_t i = 0; i < after.size(); ++i)
-    {
-      const auto& v = t.binding.vertices()[i];
-      const double angle = 2.0 * 3.14159265358979 * static_cast<double>(i % 48) / 48.0; // (rings of 48)
-      if (v.cap < 0)
-      {
-        after[i] += 2.0 * amount * ringSpacing * std::sin(3.0 * angle) * t.tree.tangent(v.branch, v.s);
-      }
-    }
+    shiftAlong(t, after, 2.0 * amount, true);
     const auto moved = movedVertices(t.mesh, after);
     const auto changes = monitor.changes(after, moved);
     const auto counts = monitor.lastCounts();
