@@ -189,8 +189,15 @@ struct Tools
   vtkNew<vtkWarpVector> Warp;
 };
 
+/** One row's median times (seconds), by column. */
+struct RowTimes
+{
+  double vertices;
+  std::array<double, 5> seconds; // warp, stenosis, aneurysm, tortuosity, first run
+};
+
 /** Medians of each update and their ratios to the warp's, as a Markdown table row after `label`. */
-double timeRow(const std::string& label, vtkIdType vertices, Tools& tools, int repetitions)
+RowTimes timeRow(const std::string& label, vtkIdType vertices, Tools& tools, int repetitions)
 {
   std::vector<double> tWarp, tStenosis, tAneurysm, tTortuosity, tFirst;
   for (int r = 1; r <= repetitions; ++r)
@@ -208,7 +215,42 @@ double timeRow(const std::string& label, vtkIdType vertices, Tools& tools, int r
     1e3 * median(tAneurysm), median(tAneurysm) / base, 1e3 * median(tTortuosity), median(tTortuosity) / base,
     1e3 * median(tFirst), median(tFirst) / base);
   std::fflush(stdout);
-  return median(tStenosis);
+  return { static_cast<double>(vertices),
+    { base, median(tStenosis), median(tAneurysm), median(tTortuosity), median(tFirst) } };
+}
+
+/**
+ * How each column's time grows with the vertex count over one series of sizes: the slope of
+ * the least-squares line through log time against log vertices (1: linear).
+ */
+void printSlopes(const std::string& label, const std::vector<RowTimes>& rows)
+{
+  if (rows.size() < 2)
+  {
+    return;
+  }
+  std::printf("%s, %.0fk to %.0fk vertices, log-log slope:", label.c_str(), rows.front().vertices / 1e3,
+    rows.back().vertices / 1e3);
+  const char* const names[] = { "warp", "stenosis", "aneurysm", "tortuosity", "first run" };
+  for (size_t column = 0; column < 5; ++column)
+  {
+    double meanX = 0.0, meanY = 0.0;
+    for (const auto& row : rows)
+    {
+      meanX += std::log(row.vertices) / rows.size();
+      meanY += std::log(row.seconds[column]) / rows.size();
+    }
+    double xy = 0.0, xx = 0.0;
+    for (const auto& row : rows)
+    {
+      const double x = std::log(row.vertices) - meanX;
+      xy += x * (std::log(row.seconds[column]) - meanY);
+      xx += x * x;
+    }
+    std::printf("%s %s %.2f", column > 0 ? "," : "", names[column], xy / xx);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
 }
 
 const char* const ToolColumns = "warp baseline (ms) | stenosis | aneurysm | tortuosity (100 steps) | first run (binding) |";
@@ -218,7 +260,7 @@ void toolsBySize(int repetitions, double largest)
   std::printf("SMP backend %s, %d threads; median of %d runs\n\n", vtkSMPTools::GetBackend(),
     vtkSMPTools::GetEstimatedNumberOfThreads(), repetitions);
   std::printf("| vertices | %s\n|---:|---:|---:|---:|---:|---:|\n", ToolColumns);
-  std::vector<std::pair<double, double>> sizeTime;
+  std::vector<RowTimes> rows;
   for (double target : { 1.0e5, 5.0e5, 1.0e6, 2.0e6 })
   {
     if (target > largest)
@@ -228,14 +270,10 @@ void toolsBySize(int repetitions, double largest)
     Vessel vessel(target);
     const vtkIdType n = vessel.surface()->GetNumberOfPoints();
     Tools tools(vessel.surfacePort(), vessel.centerlinePort(), Placement());
-    sizeTime.push_back({ static_cast<double>(n), timeRow("", n, tools, repetitions) });
+    rows.push_back(timeRow("", n, tools, repetitions));
   }
-  if (sizeTime.size() >= 2)
-  {
-    const double slope = std::log(sizeTime.back().second / sizeTime.front().second) /
-      std::log(sizeTime.back().first / sizeTime.front().first);
-    std::printf("\nstenosis update cost grows as vertices^%.2f (log-log slope)\n", slope);
-  }
+  std::printf("\n");
+  printSlopes("Tubes", rows);
 }
 
 /** A surface or centerline file of the shared data, by its extension. */
@@ -341,6 +379,7 @@ void realModels(int repetitions, double largest)
   };
   std::printf("\nReal models (%s), subdivided; same columns, median of %d runs\n\n", models.c_str(), repetitions);
   std::printf("| model | vertices | %s\n|---|---:|---:|---:|---:|---:|---:|\n", ToolColumns);
+  std::vector<std::pair<std::string, std::vector<RowTimes>>> series;
   for (const auto& [name, surfaceFile, centerlineFile] : cases)
   {
     if (!std::filesystem::exists(models / surfaceFile) || !std::filesystem::exists(models / centerlineFile))
@@ -359,6 +398,7 @@ void realModels(int repetitions, double largest)
       std::printf("| %s | (no placement for the tools) | | | | | |\n", name);
       continue;
     }
+    series.push_back({ name, {} });
     for (int level = 1; level <= 6; ++level)
     {
       const double estimate = original * std::pow(4.0, level);
@@ -375,8 +415,14 @@ void realModels(int repetitions, double largest)
       subdivide->SetNumberOfSubdivisions(level);
       subdivide->Update();
       Tools tools(subdivide->GetOutputPort(), centerlines->GetOutputPort(), where);
-      timeRow(std::string(name) + " | ", subdivide->GetOutput()->GetNumberOfPoints(), tools, repetitions);
+      series.back().second.push_back(
+        timeRow(std::string(name) + " | ", subdivide->GetOutput()->GetNumberOfPoints(), tools, repetitions));
     }
+  }
+  std::printf("\n");
+  for (const auto& [name, rows] : series)
+  {
+    printSlopes(name, rows);
   }
 }
 
