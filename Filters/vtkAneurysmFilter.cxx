@@ -6,14 +6,20 @@
 
 #include "vtkObjectFactory.h"
 
+#include <limits>
 
 vtkStandardNewMacro(vtkAneurysmFilter);
 
-/** The outward wall normals of one model, kept while only the parameters change. */
+/**
+ * The outward wall normals of one model, kept while only the parameters change, and the wall's
+ * distance from the last centre (kept while Height, Radius or Exponent change).
+ */
 struct vtkAneurysmWall
 {
   unsigned long Generation = 0;
   vesselmorph::HugeVector<vesselmorph::Vec3> OutwardNormals;
+  vesselmorph::Vec3 NearestFrom = vesselmorph::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  double Nearest = 0.0;
 };
 
 vtkAneurysmFilter::vtkAneurysmFilter() = default;
@@ -38,8 +44,13 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
     this->Wall->Generation = model.Generation;
     this->Wall->OutwardNormals = vesselmorph::outwardWallNormals(model.Tree, model.Binding, model.Mesh, *model.Pieces);
   }
+  if (p.center != this->Wall->NearestFrom)
+  {
+    this->Wall->Nearest = vesselmorph::nearestWallDistance(model.Binding, model.Mesh, p.center, *model.Pieces);
+    this->Wall->NearestFrom = p.center;
+  }
   result.Points = vesselmorph::applyAneurysm(
-    model.Binding, model.Mesh, this->Wall->OutwardNormals, p, *model.Pieces, std::move(result.Points));
+    model.Binding, model.Mesh, this->Wall->OutwardNormals, p, this->Wall->Nearest, std::move(result.Points));
   for (const auto& control : model.Tree.controlPoints())
   {
     // The control point's cross-section reaches into the sphere of influence.

@@ -228,10 +228,9 @@ HugeVector<Vec3> outwardWallNormals(
   return normals;
 }
 
-HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, const Pieces& pieces, HugeVector<Vec3> storage)
+double nearestWallDistance(
+  const SurfaceBinding& binding, const SurfaceMesh& mesh, const Vec3& center, const Pieces& pieces)
 {
-  validate(p);
   const auto& vertices = binding.vertices();
   std::vector<double> nearestOfAll{ Infinity };
   std::mutex merging;
@@ -241,22 +240,29 @@ HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh&
     {
       if (vertices[i].cap < 0)
       {
-        nearest2 = std::min(nearest2, (mesh.points[i] - p.center).squaredNorm());
+        nearest2 = std::min(nearest2, (mesh.points[i] - center).squaredNorm());
       }
     }
     const std::lock_guard<std::mutex> lock(merging);
     nearestOfAll[0] = std::min(nearestOfAll[0], nearest2);
   });
   pieces.min(nearestOfAll);
-  const double nearest = std::sqrt(nearestOfAll[0]);
-  if (!(nearest < p.radius))
+  return std::sqrt(nearestOfAll[0]);
+}
+
+HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
+  ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, double nearestWall, HugeVector<Vec3> storage)
+{
+  validate(p);
+  const auto& vertices = binding.vertices();
+  if (!(nearestWall < p.radius))
   {
     std::ostringstream msg;
-    msg << "no wall vertex lies within Radius " << p.radius << " of Center (nearest at " << nearest
+    msg << "no wall vertex lies within Radius " << p.radius << " of Center (nearest at " << nearestWall
         << "): increase Radius or move Center onto the vessel";
     throw InputError(msg.str());
   }
-  const double wMax = std::pow(1.0 - nearest / p.radius, p.exponent);
+  const double wMax = std::pow(1.0 - nearestWall / p.radius, p.exponent);
   HugeVector<Vec3> points = std::move(storage);
   points.resize(mesh.points.size()); // every point is written in the parallel loop
   const double radius2 = p.radius * p.radius;

@@ -91,13 +91,20 @@ HugeVector<Vec3> outwardWallNormals(const VesselTree& tree, const SurfaceBinding
   const SurfaceMesh& mesh, const Pieces& pieces = Pieces());
 
 /**
+ * The distance from `center` to the nearest wall vertex (caps excluded) of the whole surface
+ * (over all `pieces`): what an aneurysm there scales its weights by, found once per centre.
+ */
+double nearestWallDistance(
+  const SurfaceBinding& binding, const SurfaceMesh& mesh, const Vec3& center, const Pieces& pieces = Pieces());
+
+/**
  * New wall positions: vertices within R of the centre move along their outward wall normal
  * (from outwardWallNormals) by height * w / w_max with w = (1 - |x - c| / R)^lambda, w_max the
- * weight of the wall vertex nearest the centre. Caps stay. `storage` as for applyStenosis.
+ * weight of the wall vertex nearest the centre, at `nearestWall` (from nearestWallDistance for
+ * p.center). Caps stay. `storage` as for applyStenosis.
  */
 HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
-  ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, const Pieces& pieces = Pieces(),
-  HugeVector<Vec3> storage = {});
+  ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, double nearestWall, HugeVector<Vec3> storage = {});
 
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
 HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,

@@ -51,6 +51,13 @@ Tube tube(VesselShape shape = VesselShape::Straight, bool inward = false)
   return t;
 }
 
+/** The tube with aneurysm `a`, from its outward wall normals and its wall's distance from the centre. */
+HugeVector<Vec3> aneurysmOn(const Tube& t, const AneurysmParameters& a)
+{
+  const auto normals = outwardWallNormals(t.tree, t.binding, t.mesh);
+  return applyAneurysm(t.binding, t.mesh, normals, a, nearestWallDistance(t.binding, t.mesh, a.center));
+}
+
 /**
  * Moves the tube's wall vertices along the vessel by `spacings` of its ring spacing, all round
  * or (`waving`) by sin(3 theta) of that, three waves round each ring of 48: vertices cross the
@@ -191,7 +198,7 @@ TEST(Aneurysm, PeakDisplacementIsTheHeight)
   a.radius = 3.0;
   a.exponent = 2.0;
   a.height = 0.7;
-  const auto after = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
+  const auto after = aneurysmOn(t, a);
   double largest = 0.0;
   for (size_t i = 0; i < after.size(); ++i)
   {
@@ -217,7 +224,7 @@ TEST(Aneurysm, RejectsASphereThatMissesTheWall)
   AneurysmParameters a;
   a.center = Vec3(0, 0, 10);
   a.radius = 0.5; // inside the lumen, touching no wall vertex
-  EXPECT_THROW(applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a), InputError);
+  EXPECT_THROW(aneurysmOn(t, a), InputError);
   a.radius = -1.0;
   EXPECT_THROW(validate(a), InputError);
 }
@@ -382,7 +389,7 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
   HugeVector<Vec3> shifted(t.mesh.points.begin(), t.mesh.points.end()), waved = shifted;
   shiftAlong(t, shifted, 1.0 / 3.0, false);
   shiftAlong(t, waved, 1.0 / 3.0, true);
-  const HugeVector<Vec3> aneurysm = applyAneurysm(t.binding, t.mesh, outwardWallNormals(t.tree, t.binding, t.mesh), a);
+  const HugeVector<Vec3> aneurysm = aneurysmOn(t, a);
   const HugeVector<Vec3> stenosis = applyStenosis(t.tree, t.binding, t.mesh, st);
   for (const ArrayView<Vec3> after : { ArrayView<Vec3>(aneurysm), ArrayView<Vec3>(stenosis), ArrayView<Vec3>(shifted),
          ArrayView<Vec3>(waved) })
@@ -497,7 +504,7 @@ TEST(Sections, SuccessiveMorphsMeasureAsAfresh)
       a.center = t.tree.position(0, 9.0);
       a.radius = 3.0;
       a.height = 0.1 + amount;
-      after = applyAneurysm(t.binding, t.mesh, normals, a);
+      after = applyAneurysm(t.binding, t.mesh, normals, a, nearestWallDistance(t.binding, t.mesh, a.center));
     }
     else
     {

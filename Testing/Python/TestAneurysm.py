@@ -10,12 +10,15 @@ vessel = IdealizedVessel(Shape=0, Radius=1.0, Length=20.0, Resolution=48)
 surface = vt.fetch(vessel, 0)
 before = np.asarray(surface.Points)
 tris = vt.triangles(surface)
-centre = np.array([0.0, 0.0, 10.0])
-
-for height, radius, exponent in ((0.5, 3.0, 2.0), (2.0, 4.0, 1.5), (1.0, 2.5, 3.0)):
-    label = "H=%g R=%g lambda=%g" % (height, radius, exponent)
-    aneurysm = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1),
-                        Center=[0.2, -0.1, 10.0], Radius=radius, Exponent=exponent, Height=height)
+# One filter through every setting: what it keeps between updates (the wall's normals, its
+# distance from the centre) must follow the parameters.
+aneurysm = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0.2, -0.1, 10.0])
+for height, radius, exponent, centre in ((0.5, 3.0, 2.0, (0, 0, 10.0)), (2.0, 4.0, 1.5, (0, 0, 10.0)),
+                                         (1.0, 2.5, 3.0, (0, 0, 10.0)), (1.0, 2.5, 3.0, (0, 0, 7.3))):
+    label = "H=%g R=%g lambda=%g at z=%g" % (height, radius, exponent, centre[2])
+    centre = np.array(centre)
+    aneurysm.Center = [0.2, -0.1, centre[2]]
+    aneurysm.Radius, aneurysm.Exponent, aneurysm.Height = radius, exponent, height
     out = vt.fetch(aneurysm, 0)
     after = np.asarray(out.Points)
     moved = np.linalg.norm(after - before, axis=1)
@@ -35,7 +38,7 @@ for height, radius, exponent in ((0.5, 3.0, 2.0), (2.0, 4.0, 1.5), (1.0, 2.5, 3.
     c = vt.fetch(aneurysm, 1)
     z = np.asarray(c.Points)[:, 2]
     area = np.asarray(c.PointData["CenterlineSectionArea"])
-    k = np.argmin(np.abs(z - 10.0))
+    k = np.argmin(np.abs(z - centre[2]))
     measured = vt.section_area(out, (0, 0, z[k]), (0, 0, 1)) / vt.section_area(surface, (0, 0, z[k]), (0, 0, 1))
     vt.check_close(area[k] / area[0], measured, 0.03 * measured, "%s: centerline section area follows the wall" % label)
 
