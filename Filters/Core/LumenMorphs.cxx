@@ -607,7 +607,12 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
       {
         return true;
       }
-      if (next < 0 || !accept(next))
+      if (next < 0)
+      {
+        break;
+      }
+      index.prefetchAcross(next);
+      if (!accept(next))
       {
         break;
       }

@@ -160,6 +160,8 @@ public:
   int findTriangle(int branch, double s, double margin, Accept&& accept) const;
   /** The triangle across edge (tri[k], tri[k + 1]) of triangle t; -1 at boundary and non-manifold edges. */
   int across(int t, int k) const { return Neighbours[t][k]; }
+  /** Starts loading triangle t's neighbours (a walk asks for them next, after loading its points). */
+  void prefetchAcross(int t) const { __builtin_prefetch(&Neighbours[t]); }
 
 private:
   /** Arc-length span of triangle t on branch b (over its vertices bound to b). */
