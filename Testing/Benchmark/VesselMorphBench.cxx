@@ -441,6 +441,7 @@ void threadSpeedup(int repetitions, double size)
     { "stenosis", [&](int r) { tools.stenosis(r); } },
     { "aneurysm", [&](int r) { tools.aneurysm(r); } },
     { "tortuosity (100 steps)", [&](int r) { tools.tortuosity(r); } },
+    { "first run (binding)", [&](int) { tools.firstRun(); } },
   };
   std::printf("\nSTDThread backend, %lld vertices; median of %d runs\n\n",
     static_cast<long long>(vessel.surface()->GetNumberOfPoints()), repetitions);
@@ -453,6 +454,7 @@ void threadSpeedup(int repetitions, double size)
       for (int threads : { 1, 2 })
       {
         vtkSMPTools::Initialize(threads);
+        tools.Fresh = nullptr; // (freeing the last first run's model is not part of the next)
         (threads == 1 ? one : two).push_back(seconds([&] { update(2 * r + threads); }));
       }
     }
