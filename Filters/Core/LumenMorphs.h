@@ -160,7 +160,7 @@ public:
   int findTriangle(int branch, double s, double margin, Accept&& accept) const;
   /** The triangle across edge (tri[k], tri[k + 1]) of triangle t; -1 at boundary and non-manifold edges. */
   int across(int t, int k) const { return Neighbours[t][k]; }
-  /** Starts loading triangle t's neighbours (a walk asks for them next, after loading its points). */
+  /** Starts loading triangle t's neighbours (a walk asks for them next, after its bindings and points). */
   void prefetchAcross(int t) const { __builtin_prefetch(&Neighbours[t]); }
 
 private:
