@@ -854,10 +854,12 @@ bool walkedSection(const VesselTree& tree, const SectionIndex& index, ArrayView<
 {
   const double r = tree.radius(branch, s);
   auto inSpan = [&](int t) { return index.spans(t, branch, s, WideSectionMargin * r); };
+  auto accept = [&](int t) { return plane.cuts(points, triangles[t]) && inSpan(t); };
+  double searched = -1.0;
   for (const double margin : SeedMargins)
   {
-    const int seed = index.findTriangle(
-      branch, s, margin * r, [&](int t) { return plane.cuts(points, triangles[t]) && inSpan(t); });
+    const int seed = index.findTriangle(branch, s, margin * r, accept, searched);
+    searched = margin * r;
     if (seed >= 0)
     {
       if (seeded)

@@ -154,10 +154,12 @@ public:
   bool spans(int t, int branch, double s, double margin) const;
   /**
    * A triangle of `branch` whose span begins within `margin` of s that `accept`s, or -1: those
-   * beginning nearest s first (bucket by bucket, down from s, then up).
+   * beginning nearest s first (bucket by bucket, down from s, then up). The buckets within
+   * `searched` of s (a narrower margin that a search with the same `accept` found nothing in)
+   * are passed over: the triangle found is the same.
    */
   template <class Accept>
-  int findTriangle(int branch, double s, double margin, Accept&& accept) const;
+  int findTriangle(int branch, double s, double margin, Accept&& accept, double searched = -1.0) const;
   /** The triangle across edge (tri[k], tri[k + 1]) of triangle t; -1 at boundary and non-manifold edges. */
   int across(int t, int k) const { return Neighbours[t][k]; }
   /** Starts loading triangle t's neighbours (a walk asks for them next, after its bindings and points). */
@@ -197,11 +199,17 @@ private:
 };
 
 template <class Accept>
-int SectionIndex::findTriangle(int b, double s, double margin, Accept&& accept) const
+int SectionIndex::findTriangle(int b, double s, double margin, Accept&& accept, double searched) const
 {
   const auto& branch = buckets(b);
   const size_t at = bucket(branch, s), lowest = bucket(branch, s - margin), highest = bucket(branch, s + margin);
+  const size_t doneFrom = searched >= 0.0 ? bucket(branch, s - searched) : at + 1;
+  const size_t doneTo = searched >= 0.0 ? bucket(branch, s + searched) : at;
   auto search = [&](size_t k) {
+    if (k >= doneFrom && k <= doneTo)
+    {
+      return -1;
+    }
     for (size_t i = branch.bucketStart[k]; i < branch.bucketStart[k + 1]; ++i)
     {
       if (accept(branch.triangles[i]))

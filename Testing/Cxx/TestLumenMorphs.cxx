@@ -291,6 +291,29 @@ TEST(VertexNormals, FoundAgainAroundMovedTrianglesOnly)
   EXPECT_LT(turned, static_cast<int>(afresh.size()) / 2);
 }
 
+TEST(Sections, SeedSearchesPassOverBucketsAlreadySearched)
+{
+  // Triangles accepted only well ahead of each place: a narrow search finds none, and a wider one
+  // told so finds the triangle the full search finds.
+  auto t = tube();
+  const SectionIndex index(t.tree, t.binding, t.mesh);
+  int compared = 0;
+  for (double s = 2.0; s < 18.0; s += 0.37)
+  {
+    auto ahead = [&](int k) { return k % 5 == 0 && index.spans(k, 0, s + 0.3, 0.0); };
+    if (index.findTriangle(0, s, 0.05, ahead) >= 0)
+    {
+      continue;
+    }
+    const int full = index.findTriangle(0, s, 0.5, ahead);
+    ASSERT_GE(full, 0) << s;
+    EXPECT_EQ(index.findTriangle(0, s, 0.5, ahead, 0.05), full) << s;
+    EXPECT_EQ(index.findTriangle(0, s, 0.5, [](int) { return false; }, 0.05), -1);
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
+}
+
 TEST(Sections, AreaOfATubeSection)
 {
   auto t = tube();
