@@ -1215,8 +1215,20 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       {
         ++Spanning;
         summed.clear();
-        Index.triangles(loc.branch, loc.s, place.margin, spanning);
-        now = planeSection<Measure::AreaAndNearest>(after, Mesh.triangles, spanning, plane);
+        if (place.spanning.empty())
+        {
+          Index.triangles(loc.branch, loc.s, place.margin, spanning);
+          if (Kept += spanning.size(); Kept > budget)
+          {
+            Kept -= spanning.size();
+          }
+          else
+          {
+            place.spanning = spanning;
+          }
+        }
+        now = planeSection<Measure::AreaAndNearest>(
+          after, Mesh.triangles, place.spanning.empty() ? spanning : place.spanning, plane);
       }
       newArea[k] = now.area, newNearest[k] = now.nearest;
     }

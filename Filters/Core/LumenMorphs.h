@@ -297,6 +297,8 @@ struct SectionPlace
    * while all keep them the moved section is the sum over `lastSummed` again.
    */
   std::vector<CutTriangle> lastSummed, lastOthers;
+  /** The triangles spanning the place within `margin`, once a moved section was cut from them (within the budget). */
+  std::vector<int> spanning;
 };
 
 /**
@@ -315,7 +317,8 @@ public:
    * One change per place of the surface `after`, whose moved vertices are flagged in `moved`
    * (from movedVertices); places away from every moved vertex keep 1. Not thread-safe. Each
    * place keeps the triangles its rest section cut, as long as all places together keep at most
-   * four per surface triangle (and its last moved section's, about as many). Where none of their
+   * four per surface triangle (with the spanning triangles of those cut from them; and its last
+   * moved section's, about as many). Where none of their
    * vertices moved the section is the rest one;
    * else the moved section reuses them: a loop is followed round, walking
    * only where vertices crossed the plane; another cut is taken again where no vertex crossed,
