@@ -318,10 +318,9 @@ public:
    * (from movedVertices); places away from every moved vertex keep 1. Not thread-safe. Each
    * place keeps the triangles its rest section cut, as long as all places together keep at most
    * four per surface triangle (with the spanning triangles of those cut from them; and its last
-   * moved section's, about as many). Where none of their
-   * vertices moved the section is the rest one;
-   * else the moved section reuses them: a loop is followed round, walking
-   * only where vertices crossed the plane; another cut is taken again where no vertex crossed,
+   * moved section's, about as many). Where none of their vertices moved the section is the rest
+   * one; else the moved section reuses them: a loop is followed round, walking only where
+   * vertices crossed the plane; another cut is taken again where no vertex crossed,
    * else walked from the triangles still cut, both ways along each piece until it closes or
    * leaves the branch or the span. Where the wall moved off all of them, a loop is walked as at
    * rest; failing that (split surfaces, junctions: no loop at rest either) it is cut from every
