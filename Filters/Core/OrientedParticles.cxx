@@ -193,13 +193,37 @@ OrientedParticles::OrientedParticles(std::vector<Eigen::Vector3d> rest, std::vec
   {
     ++Memberships[j];
   }
+  InClustersStart.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i)
+  {
+    InClustersStart[i + 1] = InClustersStart[i] + Memberships[i];
+  }
+  InClusters.resize(Members.size());
+  std::vector<int> filled(InClustersStart.begin(), InClustersStart.end() - 1);
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+    {
+      InClusters[filled[Members[m]]++] = static_cast<int>(i);
+    }
+  }
   spacing = links > 0 ? spacing / links : 1.0;
   const double a = Parameters.particleSize * spacing;
   SphereTerm = a * a / 5.0;
+  SleepDistance = Parameters.sleepTolerance * spacing;
   Positions = Rest;
   Velocities.assign(n, Eigen::Vector3d::Zero());
   Rotations.assign(n, Eigen::Matrix3d::Identity());
   Orientations.assign(n, Eigen::Quaterniond::Identity());
+  Awake.assign(n, 0);
+  ClusterAwake.assign(n, 0);
+  if (!(Parameters.sleepTolerance > 0.0)) // no sleeping: every particle simulated
+  {
+    for (size_t i = 0; i < n; ++i)
+    {
+      wake(static_cast<int>(i));
+    }
+  }
 }
 
 void OrientedParticles::setState(std::vector<Eigen::Vector3d> positions, std::vector<Eigen::Vector3d> velocities,
@@ -213,6 +237,31 @@ void OrientedParticles::setState(std::vector<Eigen::Vector3d> positions, std::ve
   {
     Orientations.emplace_back(rotation);
   }
+  Awake.assign(Positions.size(), 0);
+  ClusterAwake.assign(Positions.size(), 0);
+  AwakeClusters.clear();
+  for (size_t i = 0; i < Positions.size(); ++i)
+  {
+    wake(static_cast<int>(i));
+  }
+}
+
+void OrientedParticles::wake(int i)
+{
+  if (Awake[i])
+  {
+    return;
+  }
+  Awake[i] = 1;
+  for (int k = InClustersStart[i]; k < InClustersStart[i + 1]; ++k)
+  {
+    const int c = InClusters[k];
+    if (!ClusterAwake[c])
+    {
+      ClusterAwake[c] = 1;
+      AwakeClusters.push_back(c);
+    }
+  }
 }
 
 double OrientedParticles::kineticEnergy() const
@@ -225,14 +274,14 @@ double OrientedParticles::kineticEnergy() const
   return e;
 }
 
-void OrientedParticles::matchClusters(const std::vector<Eigen::Vector3d>& current,
+void OrientedParticles::matchClusters(size_t count, const std::vector<Eigen::Vector3d>& current,
   const std::vector<Eigen::Matrix3d>& ellipsoids, std::vector<Eigen::Quaterniond>& matchedQ,
   std::vector<Eigen::Matrix3d>& matched, std::vector<Eigen::Vector3d>& centres) const
 {
-  const size_t n = current.size();
-  std::vector<Eigen::Matrix3d> moments(n);
-  for (size_t i = 0; i < n; ++i)
+  std::vector<Eigen::Matrix3d> moments(count);
+  for (size_t k = 0; k < count; ++k)
   {
+    const int i = AwakeClusters[k];
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
     {
@@ -243,7 +292,7 @@ void OrientedParticles::matchClusters(const std::vector<Eigen::Vector3d>& curren
     // in scalars (registers: Eigen's 3x3 sums went through the stack, in pieces the processor
     // could not forward).
     double a[9];
-    std::copy_n(ellipsoids[i].data(), 9, a); // column-major: a[3 c + r] is A(r, c)
+    std::copy_n(ellipsoids[k].data(), 9, a); // column-major: a[3 c + r] is A(r, c)
     for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
     {
       const Eigen::Vector3d d = current[Members[m]] - centre;
@@ -253,10 +302,10 @@ void OrientedParticles::matchClusters(const std::vector<Eigen::Vector3d>& curren
         a[3 * c] += d.x() * o[c], a[3 * c + 1] += d.y() * o[c], a[3 * c + 2] += d.z() * o[c];
       }
     }
-    std::copy_n(a, 9, moments[i].data());
-    centres[i] = centre;
+    std::copy_n(a, 9, moments[k].data());
+    centres[k] = centre;
   }
-  polarRotations(moments.data(), matchedQ.data(), matched.data(), n);
+  polarRotations(moments.data(), matchedQ.data(), matched.data(), count);
 }
 
 void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
@@ -270,50 +319,92 @@ void OrientedParticles::step(int handle, const Eigen::Vector3d& handlePosition)
   if (handle >= 0)
   {
     predicted[handle] = handlePosition;
+    wake(handle);
   }
   auto fixed = [&](size_t i) { return Pinned[i] || static_cast<int>(i) == handle; };
-  std::vector<Eigen::Vector3d> shift(n), centres(n);
-  // The particles' ellipsoids turn only between time steps: their part of each moment matrix.
-  std::vector<Eigen::Matrix3d> ellipsoids(n, Eigen::Matrix3d::Zero());
-  for (size_t i = 0; i < n; ++i)
-  {
-    for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+  const double moveWakes = SleepDistance * SleepDistance;
+  const double turnWakes = Parameters.sleepTolerance * Parameters.sleepTolerance;
+  // Per awake cluster, in their order: the particles' part of its moment matrix (their
+  // ellipsoids turn only between time steps) and its rotation, each round's starting the next.
+  std::vector<Eigen::Matrix3d> ellipsoids, matched;
+  std::vector<Eigen::Quaterniond> matchedQ;
+  std::vector<Eigen::Vector3d> centres;
+  ellipsoids.reserve(n), matched.reserve(n), matchedQ.reserve(n), centres.reserve(n);
+  auto matchAwakeClusters = [&]() {
+    for (size_t k = matched.size(); k < AwakeClusters.size(); ++k)
     {
-      ellipsoids[i] += SphereTerm * Rotations[Members[m]];
+      const int i = AwakeClusters[k];
+      Eigen::Matrix3d ellipsoid = Eigen::Matrix3d::Zero();
+      for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
+      {
+        ellipsoid += SphereTerm * Rotations[Members[m]];
+      }
+      ellipsoids.push_back(ellipsoid);
+      matched.push_back(Rotations[i]);
+      matchedQ.push_back(Orientations[i]);
     }
-  }
-  // Each cluster's rotation changes little from round to round: the last one starts the next.
-  std::vector<Eigen::Matrix3d> matched = Rotations;
-  std::vector<Eigen::Quaterniond> matchedQ = Orientations;
+    const size_t count = matched.size();
+    centres.resize(count);
+    matchClusters(count, predicted, ellipsoids, matchedQ, matched, centres);
+    for (size_t k = 0; k < count; ++k)
+    {
+      if (!Awake[AwakeClusters[k]] && (matched[k] - Eigen::Matrix3d::Identity()).squaredNorm() > turnWakes)
+      {
+        wake(AwakeClusters[k]);
+      }
+    }
+    return count;
+  };
+  std::vector<Eigen::Vector3d> shift(n);
   for (int round = 0; round < Parameters.iterations; ++round)
   {
-    matchClusters(predicted, ellipsoids, matchedQ, matched, centres);
+    const size_t count = matchAwakeClusters();
     std::fill(shift.begin(), shift.end(), Eigen::Vector3d::Zero());
-    for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < count; ++k)
     {
+      const int i = AwakeClusters[k];
       for (int m = ClusterStart[i]; m < ClusterStart[i + 1]; ++m)
       {
         const int j = Members[m];
-        shift[j] += centres[i] + matched[i] * RestOffsets[m] - predicted[j];
+        shift[j] += centres[k] + matched[k] * RestOffsets[m] - predicted[j];
       }
     }
     // Jacobi-style: average the goals of all clusters a particle belongs to (order-independent).
     for (size_t i = 0; i < n; ++i)
     {
-      if (!fixed(i))
+      if (fixed(i))
       {
-        predicted[i] += Parameters.stiffness * shift[i] / static_cast<double>(Memberships[i]);
+        continue;
+      }
+      const Eigen::Vector3d move = Parameters.stiffness * shift[i] / static_cast<double>(Memberships[i]);
+      if (!Awake[i] && move.squaredNorm() > moveWakes)
+      {
+        wake(static_cast<int>(i));
+      }
+      if (Awake[i])
+      {
+        predicted[i] += move;
       }
     }
   }
-  matchClusters(predicted, ellipsoids, matchedQ, matched, centres);
+  const size_t count = matchAwakeClusters();
+  for (size_t k = 0; k < count; ++k)
+  {
+    const int i = AwakeClusters[k];
+    if (Awake[i])
+    {
+      Rotations[i] = matched[k];
+      Orientations[i] = matchedQ[k];
+    }
+  }
   for (size_t i = 0; i < n; ++i)
   {
-    Velocities[i] = fixed(i) ? Eigen::Vector3d::Zero()
-                             : Eigen::Vector3d((1.0 - Parameters.damping) * (predicted[i] - Positions[i]));
-    Positions[i] = predicted[i];
+    if (Awake[i])
+    {
+      Velocities[i] = fixed(i) ? Eigen::Vector3d::Zero()
+                               : Eigen::Vector3d((1.0 - Parameters.damping) * (predicted[i] - Positions[i]));
+      Positions[i] = predicted[i];
+    }
   }
-  Rotations = std::move(matched);
-  Orientations = std::move(matchedQ);
 }
 }

@@ -106,6 +106,20 @@ HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const Vertex
 {
   HugeVector<Eigen::Vector3d> result = std::move(storage);
   result.resize(points.size()); // every point is written below
+  // (A weighted sum of one point is that point only to rounding: the still parts of a large
+  // tree would all count as moved.)
+  std::vector<char> still(bones.size());
+  std::transform(bones.begin(), bones.end(), still.begin(), [](const BoneTransform& b) { return b.still(); });
+  auto stays = [&](size_t i) {
+    for (int j = 0; j < weights.count(i); ++j)
+    {
+      if (!still[weights.bone(i, j)])
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   if (method == SkinningMethod::LinearBlend)
   {
     parallelFor(points.size(),
@@ -113,6 +127,11 @@ HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const Vertex
       {
         for (size_t i = begin; i < end; ++i)
         {
+          if (stays(i))
+          {
+            result[i] = points[i];
+            continue;
+          }
           Eigen::Vector3d x = Eigen::Vector3d::Zero();
           for (int j = 0; j < weights.count(i); ++j)
           {
@@ -130,6 +149,11 @@ HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const Vertex
     {
       for (size_t i = begin; i < end; ++i)
       {
+        if (stays(i))
+        {
+          result[i] = points[i];
+          continue;
+        }
         Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
         const auto& first = dq[weights.bone(i, 0)].real;
         for (int j = 0; j < weights.count(i); ++j)

@@ -18,6 +18,8 @@ struct BoneTransform
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return rotation * (x - rest) + position; }
+  /** At rest: the identity, exactly. */
+  bool still() const { return position == rest && rotation == Eigen::Matrix3d::Identity(); }
 };
 
 /**
@@ -54,8 +56,8 @@ VertexWeights skinningWeights(const VesselTree& tree, const SurfaceBinding& bind
   ArrayView<Eigen::Vector3d> points, int bonesPerVertex, double exponent);
 
 /**
- * New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008).
- * `storage`: a vector whose memory the result reuses (an earlier result), or none.
+ * New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008); a
+ * vertex whose bones are all still keeps its position to the bit. `storage`: a vector whose memory the result reuses (an earlier result), or none.
  */
 HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
   const std::vector<BoneTransform>& bones, SkinningMethod method, HugeVector<Eigen::Vector3d> storage = {});

@@ -113,7 +113,8 @@ bool DragSimulation::isFor(const std::vector<bool>& pinned, int handle, const Pa
 {
   const ParticleParameters& q = this->Parameters;
   return pinned == this->Pinned && handle == this->Handle && p.iterations == q.iterations &&
-    p.stiffness == q.stiffness && p.damping == q.damping && p.particleSize == q.particleSize;
+    p.stiffness == q.stiffness && p.damping == q.damping && p.particleSize == q.particleSize &&
+    p.sleepTolerance == q.sleepTolerance;
 }
 
 std::vector<BoneTransform> DragSimulation::follow(const std::vector<Eigen::Vector3d>& path, int relaxationSteps)

@@ -223,6 +223,59 @@ TEST(OrientedParticles, PinnedPointsStayAndTheHandleFollows)
   }
 }
 
+TEST(OrientedParticles, FarParticlesSleepAtRest)
+{
+  // A long chain pinned every sixth particle, dragged near one end: the pins damp the motion,
+  // and the far particles are never moved by more than the sleep tolerance.
+  const int n = 120;
+  const auto c = chain(n);
+  std::vector<bool> pinned(n, false);
+  for (int i = 0; i < n; i += 6)
+  {
+    pinned[i] = true;
+  }
+  const Eigen::Vector3d target = c.rest[3] + Eigen::Vector3d(1.5, 0.5, 0.0);
+  auto drag = [&](double sleepTolerance) {
+    ParticleParameters parameters;
+    parameters.sleepTolerance = sleepTolerance;
+    OrientedParticles particles(c.rest, c.neighbours, pinned, parameters);
+    for (const auto& p : straightPath(c.rest[3], target, 40))
+    {
+      particles.step(3, p);
+    }
+    for (int k = 0; k < 20; ++k)
+    {
+      particles.step(3, target);
+    }
+    return particles;
+  };
+  const OrientedParticles sleeping = drag(ParticleParameters().sleepTolerance), all = drag(0.0);
+  int awake = 0;
+  double difference = 0.0, turn = 0.0, sleepersMove = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    EXPECT_TRUE(all.awake(i));
+    awake += sleeping.awake(i);
+    difference = std::max(difference, (sleeping.positions()[i] - all.positions()[i]).norm());
+    turn = std::max(turn, (sleeping.rotations()[i] - all.rotations()[i]).norm());
+    if (!sleeping.awake(i))
+    {
+      EXPECT_EQ(sleeping.positions()[i], c.rest[i]) << i;
+      EXPECT_EQ(sleeping.velocities()[i], Eigen::Vector3d::Zero()) << i;
+      EXPECT_EQ(sleeping.rotations()[i], Eigen::Matrix3d::Identity()) << i;
+      sleepersMove = std::max(sleepersMove, (all.positions()[i] - c.rest[i]).norm());
+    }
+  }
+  EXPECT_GT(awake, 10);
+  EXPECT_LT(awake, n / 2);
+  EXPECT_EQ(sleeping.positions()[3], target);
+  EXPECT_GT((all.positions()[2] - c.rest[2]).norm(), 0.3); // the drag did bend the chain
+  // The same drag as with every particle simulated, far below the float precision of the output.
+  EXPECT_LT(difference, 1e-6);
+  EXPECT_LT(turn, 1e-6);
+  EXPECT_LT(sleepersMove, 1e-6);
+}
+
 TEST(OrientedParticles, DampingRemovesEnergy)
 {
   const auto c = chain(15);
@@ -379,6 +432,48 @@ TEST(Skinning, RigidBoneMotionMovesVerticesRigidly)
     {
       EXPECT_LT((moved[i] - (R * t.mesh.points[i] + shift)).norm(), 1e-9);
     }
+  }
+}
+
+TEST(Skinning, StillBonesKeepTheirVerticesToTheBit)
+{
+  // Only the bones beyond z = 8 move: the vertices bound to still bones alone stay exactly where
+  // they were (a blend of one point is that point only to rounding), the others follow.
+  const auto t = tube();
+  const auto weights = skinningWeights(t.tree, t.binding, t.mesh.points, 4, 2.0);
+  const Eigen::Matrix3d R = someRotation();
+  std::vector<BoneTransform> bones;
+  std::vector<bool> moving;
+  for (const auto& cp : t.tree.controlPoints())
+  {
+    moving.push_back(cp.position.z() > 8.0);
+    bones.push_back(moving.back() ? BoneTransform{ cp.position, cp.position + Eigen::Vector3d(0.5, 0, 0), R }
+                                  : BoneTransform{ cp.position, cp.position, Eigen::Matrix3d::Identity() });
+  }
+  for (auto method : { SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion })
+  {
+    const auto moved = skin(t.mesh.points, weights, bones, method);
+    int kept = 0, followed = 0;
+    for (size_t i = 0; i < moved.size(); ++i)
+    {
+      bool still = true;
+      for (int j = 0; j < weights.count(i); ++j)
+      {
+        still = still && !moving[weights.bone(i, j)];
+      }
+      if (still)
+      {
+        EXPECT_EQ(moved[i], t.mesh.points[i]) << i;
+        ++kept;
+      }
+      else
+      {
+        EXPECT_GT((moved[i] - t.mesh.points[i]).norm(), 1e-3) << i;
+        ++followed;
+      }
+    }
+    EXPECT_GT(kept, 100);
+    EXPECT_GT(followed, 100);
   }
 }
 
