@@ -54,7 +54,10 @@ namespace
 constexpr int Lanes = 4;
 constexpr int MaxNewtonSteps = 5;
 
-void newtonLanes(const Eigen::Matrix3d* const A[Lanes], Eigen::Quaterniond* const Q[Lanes], Eigen::Matrix3d* const R[Lanes])
+// (flatten: GCC left Eigen's lane sums out of line, a call for each entry of B; 7 % of a
+// coronary drag)
+__attribute__((flatten)) void newtonLanes(
+  const Eigen::Matrix3d* const A[Lanes], Eigen::Quaterniond* const Q[Lanes], Eigen::Matrix3d* const R[Lanes])
 {
   using Lane = Eigen::Array<double, Lanes, 1>; // one matrix's value in each lane
   using Flags = Eigen::Array<bool, Lanes, 1>;
