@@ -9,7 +9,9 @@
  * shape matching over each control point and its neighbours, each moving points toward their
  * goals by Stiffness; velocities keep (1 - Damping) of the step. RelaxationSteps more steps
  * with the handle held at the target let the chain settle. Junctions (PinJunctions) and ends
- * (PinEndpoints) are pinned by default, and so are PinnedPointIds.
+ * (PinEndpoints) are pinned by default, and so are PinnedPointIds. Control points the drag has
+ * not reached (a step would move them by less than 1e-8 of their spacing) are not simulated and
+ * keep their places exactly, as do the wall vertices bound to them alone.
  *
  * The surface follows by linear blend skinning (or dual-quaternion skinning): each wall vertex
  * uses its BonesPerVertex nearest control points of its own branch with weights (1/d)^s
