@@ -57,7 +57,8 @@ VertexWeights skinningWeights(const VesselTree& tree, const SurfaceBinding& bind
 
 /**
  * New vertex positions by linear blend or dual-quaternion skinning (Kavan et al. 2008); a
- * vertex whose bones are all still keeps its position to the bit. `storage`: a vector whose memory the result reuses (an earlier result), or none.
+ * vertex whose bones are all still keeps its position to the bit. `storage`: a vector whose
+ * memory the result reuses (an earlier result), or none.
  */
 HugeVector<Eigen::Vector3d> skin(ArrayView<Eigen::Vector3d> points, const VertexWeights& weights,
   const std::vector<BoneTransform>& bones, SkinningMethod method, HugeVector<Eigen::Vector3d> storage = {});
