@@ -567,6 +567,89 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
 }
 
 /**
+ * Triangles `selected` by their vertices (the vertex list in the order first met); `table` is
+ * scratch, an open-addressing table from vertex id to position in the list, kept under half full.
+ */
+void shareCorners(ArrayView<Triangle> triangles, const std::vector<int>& selected, SharedCorners& out,
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>& table)
+{
+  constexpr std::uint32_t Empty = std::numeric_limits<std::uint32_t>::max();
+  size_t mask = 0;
+  auto slotOf = [&](std::uint32_t id) {
+    size_t slot = (id * 2654435761u >> 7) & mask;
+    while (table[slot].first != Empty && table[slot].first != id)
+    {
+      slot = (slot + 1) & mask;
+    }
+    return slot;
+  };
+  auto resize = [&](size_t capacity) {
+    mask = capacity - 1;
+    table.assign(capacity, { Empty, 0 });
+    for (size_t i = 0; i < out.vertices.size(); ++i)
+    {
+      table[slotOf(out.vertices[i])] = { out.vertices[i], static_cast<std::uint32_t>(i) };
+    }
+  };
+  out.vertices.clear();
+  out.corners.resize(selected.size());
+  size_t capacity = 16;
+  while (capacity < selected.size()) // (a strip of triangles has about half as many vertices)
+  {
+    capacity *= 2;
+  }
+  resize(capacity);
+  for (size_t j = 0; j < selected.size(); ++j)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto id = static_cast<std::uint32_t>(triangles[selected[j]][k]);
+      size_t slot = slotOf(id);
+      if (table[slot].first == Empty)
+      {
+        out.vertices.push_back(id);
+        if (2 * out.vertices.size() > table.size())
+        {
+          resize(2 * table.size());
+          slot = slotOf(id);
+        }
+        table[slot] = { id, static_cast<std::uint32_t>(out.vertices.size() - 1) };
+      }
+      out.corners[j][k] = table[slot].second;
+    }
+  }
+}
+
+/**
+ * The section (area and nearest wall) of the triangles `shared`, what planeSection() gives them to
+ * the bit: each vertex's distance from the plane found once (into `distances`, scratch), then the
+ * triangles the plane cuts added in order.
+ */
+PlaneSection sharedCornersSection(
+  ArrayView<Vec3> points, const SharedCorners& shared, const Plane& plane, std::vector<double>& distances)
+{
+  distances.resize(shared.vertices.size());
+  for (size_t i = 0; i < shared.vertices.size(); ++i)
+  {
+    distances[i] = plane.distance(points[shared.vertices[i]]);
+  }
+  PlaneSection section;
+  int crossed[2];
+  for (const auto& corners : shared.corners)
+  {
+    const double d[3] = { distances[corners[0]], distances[corners[1]], distances[corners[2]] };
+    if ((d[0] >= 0.0) == (d[1] >= 0.0) && (d[1] >= 0.0) == (d[2] >= 0.0))
+    {
+      continue; // (the plane misses it)
+    }
+    const std::array<std::uint32_t, 3> tri{ shared.vertices[corners[0]], shared.vertices[corners[1]],
+      shared.vertices[corners[2]] };
+    addCut<Measure::AreaAndNearest>(section, points, tri, d, plane, crossed);
+  }
+  return section;
+}
+
+/**
  * The section (area and nearest wall) cut from the triangles of an earlier cut, when each still
  * has its vertices on the same sides of the plane (so that the plane crosses the same edges: the
  * same chain of triangles). False, with `section` undefined, when one has not.
@@ -1148,6 +1231,9 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
   parallelFor(near.size(), [&](size_t first, size_t last) {
     std::vector<CutTriangle> walked;
     std::vector<int> spanning;
+    SharedCorners shared;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexTable;
+    std::vector<double> distances;
     LoopPositions positions;
     for (size_t n = first; n < last; ++n)
     {
@@ -1226,20 +1312,20 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       {
         ++Spanning;
         summed.clear();
-        if (place.spanning.empty())
+        if (place.spanning.corners.empty())
         {
           Index.triangles(loc.branch, loc.s, place.margin, spanning);
+          shareCorners(Mesh.triangles, spanning, shared, vertexTable);
           if (Kept += spanning.size(); Kept > budget)
           {
             Kept -= spanning.size();
           }
           else
           {
-            place.spanning = spanning;
+            place.spanning = shared;
           }
         }
-        now = planeSection<Measure::AreaAndNearest>(
-          after, Mesh.triangles, place.spanning.empty() ? spanning : place.spanning, plane);
+        now = sharedCornersSection(after, place.spanning.corners.empty() ? shared : place.spanning, plane, distances);
       }
       newArea[k] = now.area, newNearest[k] = now.nearest;
     }

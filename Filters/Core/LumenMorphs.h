@@ -283,6 +283,16 @@ struct CutTriangle
   unsigned char sides = 0;
 };
 
+/**
+ * @brief Triangles by their vertices: each vertex once, and each triangle's three as positions in
+ * that list (a section cut from them finds each vertex's distance from the plane once).
+ */
+struct SharedCorners
+{
+  std::vector<std::uint32_t> vertices;
+  std::vector<std::array<std::uint32_t, 3>> corners; // in the triangles' order
+};
+
 /** @brief A section plane at a tree place and the wall triangles its rest section cut. */
 struct SectionPlace
 {
@@ -298,7 +308,7 @@ struct SectionPlace
    */
   std::vector<CutTriangle> lastSummed, lastOthers;
   /** The triangles spanning the place within `margin`, once a moved section was cut from them (within the budget). */
-  std::vector<int> spanning;
+  SharedCorners spanning;
 };
 
 /**

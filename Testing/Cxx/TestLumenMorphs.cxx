@@ -553,3 +553,46 @@ TEST(Sections, SuccessiveMorphsMeasureAsAfresh)
   EXPECT_GT(seen.repeated, where.size());
   EXPECT_GT(seen.detours, where.size());
 }
+
+TEST(Sections, SpanningSectionsOfSuccessiveMorphsMeasureAsAfresh)
+{
+  // A piece of a split surface cuts every section from the triangles spanning its place, kept by
+  // their shared vertices after the first: a stenosis closing step by step, the wall waving along
+  // the vessel, gives each time, to the bit, a new piece monitor's changes, and within rounding
+  // the whole surface's (walked) ones.
+  auto t = tube(VesselShape::Curved);
+  std::vector<TreeLocation> where;
+  for (double s = 0.5; s < 20.0; s += 0.5)
+  {
+    where.push_back(t.tree.closestPoint(t.tree.position(0, s)));
+  }
+  SectionMonitor piece(t.tree, t.binding, t.mesh, where);
+  size_t spanning = 0;
+  for (int step = 0; step < 6; ++step)
+  {
+    StenosisParameters st;
+    st.center = { 0, 10.0 };
+    st.areaReduction = 30.0 + 8.0 * step;
+    st.width = 1.5;
+    HugeVector<Vec3> after = applyStenosis(t.tree, t.binding, t.mesh, st);
+    shiftAlong(t, after, 0.1 * step, true);
+    const auto moved = movedVertices(t.mesh, after);
+    const auto changes = piece.changes(after, moved, SplitPieces());
+    spanning += piece.lastCounts().spanning;
+    SectionMonitor freshPiece(t.tree, t.binding, t.mesh, where);
+    const auto measured = freshPiece.changes(after, moved, SplitPieces());
+    SectionMonitor whole(t.tree, t.binding, t.mesh, where);
+    const auto walked = whole.changes(after, moved);
+    int narrowed = 0;
+    for (size_t k = 0; k < where.size(); ++k)
+    {
+      ASSERT_EQ(changes[k].areaScale, measured[k].areaScale) << "step " << step << ", s = " << where[k].s;
+      ASSERT_EQ(changes[k].radiusScale, measured[k].radiusScale) << "step " << step << ", s = " << where[k].s;
+      EXPECT_NEAR(changes[k].areaScale, walked[k].areaScale, 1e-12) << "step " << step << ", s = " << where[k].s;
+      narrowed += changes[k].areaScale < 0.9;
+    }
+    EXPECT_GT(narrowed, 3) << "step " << step;
+  }
+  // (where vertices crossed the planes: the others keep their rest cut's triangles)
+  EXPECT_GT(spanning, 2 * where.size());
+}
