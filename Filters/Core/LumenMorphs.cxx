@@ -567,10 +567,12 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
 }
 
 /**
- * Triangles `selected` by their vertices (the vertex list in the order first met); `table` is
- * scratch, an open-addressing table from vertex id to position in the list, kept under half full.
+ * `count` triangles (`cornersOf(j)`: the vertex ids of the j-th) by their vertices, the vertex
+ * list in the order first met; `table` is scratch, an open-addressing table from vertex id to
+ * position in the list, kept under half full.
  */
-void shareCorners(ArrayView<Triangle> triangles, const std::vector<int>& selected, SharedCorners& out,
+template <class CornersOf>
+void shareCorners(size_t count, CornersOf&& cornersOf, SharedCorners& out,
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& table)
 {
   constexpr std::uint32_t Empty = std::numeric_limits<std::uint32_t>::max();
@@ -592,18 +594,19 @@ void shareCorners(ArrayView<Triangle> triangles, const std::vector<int>& selecte
     }
   };
   out.vertices.clear();
-  out.corners.resize(selected.size());
+  out.corners.resize(count);
   size_t capacity = 16;
-  while (capacity < selected.size()) // (a strip of triangles has about half as many vertices)
+  while (capacity < count) // (a strip of triangles has about half as many vertices)
   {
     capacity *= 2;
   }
   resize(capacity);
-  for (size_t j = 0; j < selected.size(); ++j)
+  for (size_t j = 0; j < count; ++j)
   {
+    const auto tri = cornersOf(j);
     for (int k = 0; k < 3; ++k)
     {
-      const auto id = static_cast<std::uint32_t>(triangles[selected[j]][k]);
+      const auto id = static_cast<std::uint32_t>(tri[k]);
       size_t slot = slotOf(id);
       if (table[slot].first == Empty)
       {
@@ -620,6 +623,32 @@ void shareCorners(ArrayView<Triangle> triangles, const std::vector<int>& selecte
   }
 }
 
+/** The distances from the plane of the vertices of `shared`, into `distances`. */
+void vertexDistances(ArrayView<Vec3> points, const SharedCorners& shared, const Plane& plane, std::vector<double>& distances)
+{
+  distances.resize(shared.vertices.size());
+  for (size_t i = 0; i < shared.vertices.size(); ++i)
+  {
+    distances[i] = plane.distance(points[shared.vertices[i]]);
+  }
+}
+
+/** Adds the cut of triangle j of `shared` (its vertices' `distances`) to a section; false when the plane misses it. */
+bool addSharedCut(PlaneSection& section, ArrayView<Vec3> points, const SharedCorners& shared, size_t j,
+  const std::vector<double>& distances, const Plane& plane)
+{
+  const auto& corners = shared.corners[j];
+  const double d[3] = { distances[corners[0]], distances[corners[1]], distances[corners[2]] };
+  if ((d[0] >= 0.0) == (d[1] >= 0.0) && (d[1] >= 0.0) == (d[2] >= 0.0))
+  {
+    return false;
+  }
+  const std::array<std::uint32_t, 3> tri{ shared.vertices[corners[0]], shared.vertices[corners[1]],
+    shared.vertices[corners[2]] };
+  int crossed[2];
+  return addCut<Measure::AreaAndNearest>(section, points, tri, d, plane, crossed);
+}
+
 /**
  * The section (area and nearest wall) of the triangles `shared`, what planeSection() gives them to
  * the bit: each vertex's distance from the plane found once (into `distances`, scratch), then the
@@ -628,25 +657,55 @@ void shareCorners(ArrayView<Triangle> triangles, const std::vector<int>& selecte
 PlaneSection sharedCornersSection(
   ArrayView<Vec3> points, const SharedCorners& shared, const Plane& plane, std::vector<double>& distances)
 {
-  distances.resize(shared.vertices.size());
-  for (size_t i = 0; i < shared.vertices.size(); ++i)
-  {
-    distances[i] = plane.distance(points[shared.vertices[i]]);
-  }
+  vertexDistances(points, shared, plane, distances);
   PlaneSection section;
-  int crossed[2];
-  for (const auto& corners : shared.corners)
+  for (size_t j = 0; j < shared.corners.size(); ++j)
   {
-    const double d[3] = { distances[corners[0]], distances[corners[1]], distances[corners[2]] };
-    if ((d[0] >= 0.0) == (d[1] >= 0.0) && (d[1] >= 0.0) == (d[2] >= 0.0))
-    {
-      continue; // (the plane misses it)
-    }
-    const std::array<std::uint32_t, 3> tri{ shared.vertices[corners[0]], shared.vertices[corners[1]],
-      shared.vertices[corners[2]] };
-    addCut<Measure::AreaAndNearest>(section, points, tri, d, plane, crossed);
+    addSharedCut(section, points, shared, j, distances, plane);
   }
   return section;
+}
+
+/**
+ * The section of a place's last follow or walk taken again, when every vertex of its triangles
+ * (summed and others) kept its side of the plane: what sameCut() over `lastSummed` gives after
+ * the others' check, to the bit, each vertex's distance found once. False, with `section`
+ * undefined, when one has not. The shared form is built by rememberRepeat().
+ */
+bool repeatedSection(ArrayView<Vec3> points, const SectionPlace& place, const Plane& plane, PlaneSection& section,
+  std::vector<double>& distances)
+{
+  vertexDistances(points, place.lastShared, plane, distances);
+  for (size_t i = 0; i < distances.size(); ++i)
+  {
+    if ((distances[i] >= 0.0 ? 1 : 0) != place.lastSides[i])
+    {
+      return false;
+    }
+  }
+  section = PlaneSection();
+  for (size_t j = 0; j < place.lastSummed.size(); ++j)
+  {
+    addSharedCut(section, points, place.lastShared, j, distances, plane);
+  }
+  return true;
+}
+
+/** Keeps a place's `lastSummed` and `lastOthers` by their vertices with their sides, for repeatedSection(). */
+void rememberRepeat(SectionPlace& place, std::vector<std::pair<std::uint32_t, std::uint32_t>>& table)
+{
+  const auto& summed = place.lastSummed;
+  const auto& others = place.lastOthers;
+  auto cutOf = [&](size_t j) -> const CutTriangle& { return j < summed.size() ? summed[j] : others[j - summed.size()]; };
+  shareCorners(summed.size() + others.size(), [&](size_t j) { return cutOf(j).vertices; }, place.lastShared, table);
+  place.lastSides.assign(place.lastShared.vertices.size(), 0);
+  for (size_t j = 0; j < summed.size() + others.size(); ++j)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      place.lastSides[place.lastShared.corners[j][k]] = (cutOf(j).sides >> k) & 1u;
+    }
+  }
 }
 
 /**
@@ -1231,7 +1290,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
   parallelFor(near.size(), [&](size_t first, size_t last) {
     std::vector<CutTriangle> walked;
     std::vector<int> spanning;
-    SharedCorners shared;
+    SharedCorners spanningShared;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexTable;
     std::vector<double> distances;
     LoopPositions positions;
@@ -1276,12 +1335,21 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       size_t detours = 0;
       auto& summed = place.lastSummed;
       auto& others = place.lastOthers;
-      if (!summed.empty() && std::all_of(others.begin(), others.end(), [&](const CutTriangle& c) {
-            double d[3];
-            return plane.sides(after, c.vertices, d) == c.sides;
-          }) && sameCut(after, summed, plane, now))
+      // (The first repeat of a follow or walk checks its triangles' sides, stopping at the first
+      // that crossed; those repeated once are kept by their vertices and checked one by one.)
+      const bool shared = !place.lastShared.vertices.empty();
+      const bool repeated = shared ? repeatedSection(after, place, plane, now, distances)
+                                   : !summed.empty() && std::all_of(others.begin(), others.end(), [&](const CutTriangle& c) {
+                                       double d[3];
+                                       return plane.sides(after, c.vertices, d) == c.sides;
+                                     }) && sameCut(after, summed, plane, now);
+      if (repeated)
       {
         ++Repeated;
+        if (!shared)
+        {
+          rememberRepeat(place, vertexTable);
+        }
       }
       else if (!place.loop && sameCut(after, place.cut, plane, now))
       {
@@ -1315,17 +1383,23 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
         if (place.spanning.corners.empty())
         {
           Index.triangles(loc.branch, loc.s, place.margin, spanning);
-          shareCorners(Mesh.triangles, spanning, shared, vertexTable);
+          shareCorners(spanning.size(), [&](size_t j) { return Mesh.triangles[spanning[j]]; }, spanningShared, vertexTable);
           if (Kept += spanning.size(); Kept > budget)
           {
             Kept -= spanning.size();
           }
           else
           {
-            place.spanning = shared;
+            place.spanning = spanningShared;
           }
         }
-        now = sharedCornersSection(after, place.spanning.corners.empty() ? shared : place.spanning, plane, distances);
+        now = sharedCornersSection(after, place.spanning.corners.empty() ? spanningShared : place.spanning, plane, distances);
+      }
+      if (!repeated && shared)
+      {
+        // The last follow or walk is another now (or none): kept by its vertices again once repeated.
+        place.lastShared = SharedCorners();
+        place.lastSides.clear();
       }
       newArea[k] = now.area, newNearest[k] = now.nearest;
     }

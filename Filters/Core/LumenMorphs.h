@@ -307,6 +307,12 @@ struct SectionPlace
    * while all keep them the moved section is the sum over `lastSummed` again.
    */
   std::vector<CutTriangle> lastSummed, lastOthers;
+  /**
+   * Once a section was repeated from them: `lastSummed` then `lastOthers` by their vertices, and
+   * each vertex's side then (1 above the plane, as CutTriangle::sides), for the next repeats.
+   */
+  SharedCorners lastShared;
+  std::vector<unsigned char> lastSides;
   /** The triangles spanning the place within `margin`, once a moved section was cut from them (within the budget). */
   SharedCorners spanning;
 };
