@@ -770,6 +770,15 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
         break;
       }
       const auto& tri = triangles[next];
+      // The triangle after this one is across one of its edges: start loading their corners
+      // while this one is measured (its neighbours are in by now, asked for above).
+      for (int k = 0; k < 3; ++k)
+      {
+        if (const int n = index.across(next, k); n >= 0)
+        {
+          __builtin_prefetch(&triangles[n]);
+        }
+      }
       above = plane.sides(points, tri, d);
       addCut<What>(section, points, tri, d, plane, crossed); // (entered across a crossed edge: it is cut)
       cut.push_back(cutTriangle(next, tri, above));
