@@ -770,7 +770,7 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
         break;
       }
       const auto& tri = triangles[next];
-      // The triangle after this one is across one of its edges: start loading their corners
+      // The triangle after this one is across one of its edges: start loading their vertex ids
       // while this one is measured (its neighbours are in by now, asked for above).
       for (int k = 0; k < 3; ++k)
       {
