@@ -84,10 +84,13 @@ void recomputeNormals(vtkPolyData* output, vtkVesselMorphModel& model, vesselmor
     {
       model.RestVertexNormals = vesselmorph::vertexNormals(mesh.points, mesh.triangles);
     }
-    const auto normals = pieces.split() ? vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces)
-                                        : vesselmorph::vertexNormals(points, mesh.triangles, moved, model.RestVertexNormals);
-    auto array = vectorArrayLike(
-      pointNormals, static_cast<vtkIdType>(normals.size()), [&](vtkIdType i) { return normals[i]; });
+    auto arrayOf = [&](const auto& normals) {
+      return vectorArrayLike(
+        pointNormals, static_cast<vtkIdType>(normals.size()), [&](vtkIdType i) { return Eigen::Vector3d(normals[i]); });
+    };
+    auto array = pieces.split()
+      ? arrayOf(vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces))
+      : arrayOf(vesselmorph::MovedVertexNormals(points, mesh.triangles, moved, model.RestVertexNormals));
     output->GetPointData()->AddArray(array); // same name: replaces the input's array
     if (active)
     {

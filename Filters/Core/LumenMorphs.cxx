@@ -282,50 +282,40 @@ HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh&
   return points;
 }
 
-HugeVector<Vec3> vertexNormals(
+MovedVertexNormals::MovedVertexNormals(
   ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals)
+  : Rest(restNormals)
+  , Again(after.size(), 0)
+  , Sums(after.size())
 {
-  // The vertices of moved triangles sum their triangles' normals again, in the same order.
-  HugeVector<char> again(after.size(), 0);
+  // The vertices of moved triangles sum their triangles' normals again, in the same order; the
+  // others keep their rest normals, and are not touched here (two passes over all the points
+  // fewer: the caller reads each normal once, into its output).
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     if (moved[t])
     {
-      again[triangles[t][0]] = again[triangles[t][1]] = again[triangles[t][2]] = 1;
+      for (auto id : triangles[t])
+      {
+        Again[id] = 1;
+        Sums[id] = Vec3::Zero();
+      }
     }
   }
-  HugeVector<Vec3> normals(after.size());
-  parallelFor(after.size(), [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
-    {
-      normals[i] = again[i] ? Vec3::Zero() : restNormals[i];
-    }
-  });
   for (const auto& tri : triangles)
   {
-    if (again[tri[0]] | again[tri[1]] | again[tri[2]])
+    if (Again[tri[0]] | Again[tri[1]] | Again[tri[2]])
     {
       const Vec3 n = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
       for (auto id : tri)
       {
-        if (again[id])
+        if (Again[id])
         {
-          normals[id] += n;
+          Sums[id] += n;
         }
       }
     }
   }
-  parallelFor(after.size(), [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
-    {
-      if (again[i])
-      {
-        const double len = normals[i].norm();
-        normals[i] = len > 0.0 ? Vec3(normals[i] / len) : Vec3::Zero();
-      }
-    }
-  });
-  return normals;
 }
 
 HugeVector<char> movedVertices(const SurfaceMesh& mesh, ArrayView<Vec3> after)

@@ -111,12 +111,30 @@ HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> trian
   int smoothing = 0, const Pieces& pieces = Pieces());
 
 /**
- * vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`, those of
- * its rest shape: computed again only at the vertices of the triangles `moved` (from
- * movedTriangles), to the bit the same.
+ * @brief vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`,
+ * those of its rest shape (held by reference): summed again only at the vertices of the
+ * triangles `moved` (from movedTriangles) and made unit when read, to the bit the same.
  */
-HugeVector<Vec3> vertexNormals(
-  ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals);
+class MovedVertexNormals
+{
+public:
+  MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals);
+  size_t size() const { return Again.size(); }
+  Vec3 operator[](size_t i) const
+  {
+    if (!Again[i])
+    {
+      return Rest[i];
+    }
+    const double length = Sums[i].norm();
+    return length > 0.0 ? Vec3(Sums[i] / length) : Vec3::Zero();
+  }
+
+private:
+  ArrayView<Vec3> Rest;
+  HugeVector<char> Again; // the vertices of moved triangles
+  HugeVector<Vec3> Sums;  // theirs (only theirs are written)
+};
 
 /** Per vertex, 1 when it is at a new place in `after`, else 0. */
 HugeVector<char> movedVertices(const SurfaceMesh& mesh, ArrayView<Vec3> after);

@@ -279,7 +279,7 @@ TEST(VertexNormals, FoundAgainAroundMovedTrianglesOnly)
   const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
   const auto rest = vertexNormals(t.mesh.points, t.mesh.triangles);
   const auto afresh = vertexNormals(after, t.mesh.triangles);
-  const auto updated = vertexNormals(after, t.mesh.triangles, moved, rest);
+  const MovedVertexNormals updated(after, t.mesh.triangles, moved, rest);
   ASSERT_EQ(updated.size(), afresh.size());
   int turned = 0;
   for (size_t i = 0; i < afresh.size(); ++i)
