@@ -358,10 +358,11 @@ public:
    * else walked from the triangles still cut, both ways along each piece until it closes or
    * leaves the branch or the span. Where the wall moved off all of them, a loop is walked as at
    * rest; failing that (split surfaces, junctions: no loop at rest either) it is cut from every
-   * triangle spanning the place.
+   * triangle spanning the place (kept by their vertices: each vertex's distance is found once).
    * A place whose last follow or walk from its rest cut met triangles that all kept their sides
    * since takes that follow's or walk's triangles again (successive small changes of a morph
-   * mostly do), to the bit the same section.
+   * mostly do), to the bit the same section; from its second repeat on it checks them by their
+   * vertices, each once (those places keep their last section's triangles twice over).
    */
   std::vector<SectionChange> changes(ArrayView<Vec3> after, ArrayView<char> moved, const Pieces& pieces = Pieces());
 
