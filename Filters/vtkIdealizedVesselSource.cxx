@@ -91,12 +91,13 @@ SurfaceMesh bifurcationSurface(const vesselmorph::VesselParameters& p)
   {
     surface->GetPoint(i, points[i].data());
   }
-  std::vector<std::array<std::int64_t, 3>> triangles;
+  std::vector<vesselmorph::Triangle> triangles;
   vtkNew<vtkIdList> ids;
   surface->GetPolys()->InitTraversal();
   while (surface->GetPolys()->GetNextCell(ids))
   {
-    triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+    triangles.push_back({ static_cast<std::uint32_t>(ids->GetId(0)), static_cast<std::uint32_t>(ids->GetId(1)),
+      static_cast<std::uint32_t>(ids->GetId(2)) });
   }
   if (vesselmorph::signedVolume(points, triangles) < 0)
   {

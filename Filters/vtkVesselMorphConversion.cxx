@@ -179,7 +179,7 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
   }
   SurfaceMesh mesh;
   const vtkIdType n = surface->GetNumberOfPoints();
-  // Double points, 64-bit triangles and int face ids are read in place (the model keeps them).
+  // Double points and int face ids are read in place (the model keeps them).
   vtkDataArray* points = surface->GetPoints()->GetData();
   auto* doublePoints = vtkDoubleArray::SafeDownCast(points);
   if (doublePoints && doublePoints->GetNumberOfComponents() == 3)
@@ -221,37 +221,42 @@ SurfaceMesh toSurfaceMesh(vtkPolyData* surface, vtkDataArray* faceIds)
   };
   const bool onlyTriangles = polys->IsStorage64Bit() ? allTriangles(polys->GetOffsetsArray64()->GetPointer(0))
                                                      : allTriangles(polys->GetOffsetsArray32()->GetPointer(0));
-  if (onlyTriangles && polys->IsStorage64Bit())
+  if (static_cast<std::uint64_t>(n) >= (std::uint64_t(1) << 32))
   {
-    vtkTypeInt64Array* connectivity = polys->GetConnectivityArray64();
-    mesh.triangles = SharedArray<std::array<std::int64_t, 3>>::borrow(
-      reinterpret_cast<const std::array<std::int64_t, 3>*>(connectivity->GetPointer(0)), static_cast<size_t>(cells),
-      keepAlive(connectivity));
+    throw InputError("the surface has " + std::to_string(n) + " points: at most 2^32 - 1 are supported");
+  }
+  // Triangles as 32-bit vertex ids (half the bytes of VTK's 64-bit ids: the morphs' passes over
+  // the triangles read them every update), fan-triangulated from the polygons.
+  HugeVector<Triangle> fan;
+  fan.reserve(static_cast<size_t>(triangles));
+  auto fanTriangulate = [&](const auto* offsets, const auto* connectivity) {
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      const auto* ids = connectivity + offsets[c];
+      for (vtkIdType k = 0; k < offsets[c + 1] - offsets[c]; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          throw InputError("polygon " + std::to_string(c) + " refers to point " + std::to_string(ids[k]) + " of " +
+            std::to_string(n));
+        }
+      }
+      for (vtkIdType k = 1; k + 1 < offsets[c + 1] - offsets[c]; ++k)
+      {
+        fan.push_back({ static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[k]),
+          static_cast<std::uint32_t>(ids[k + 1]) });
+      }
+    }
+  };
+  if (polys->IsStorage64Bit())
+  {
+    fanTriangulate(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
   }
   else
   {
-    std::vector<std::array<std::int64_t, 3>> fan;
-    fan.reserve(triangles);
-    auto fanTriangulate = [&](const auto* offsets, const auto* connectivity) {
-      for (vtkIdType c = 0; c < cells; ++c)
-      {
-        const auto* ids = connectivity + offsets[c];
-        for (vtkIdType k = 1; k + 1 < offsets[c + 1] - offsets[c]; ++k)
-        {
-          fan.push_back({ ids[0], ids[k], ids[k + 1] });
-        }
-      }
-    };
-    if (polys->IsStorage64Bit())
-    {
-      fanTriangulate(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
-    }
-    else
-    {
-      fanTriangulate(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
-    }
-    mesh.triangles = std::move(fan);
+    fanTriangulate(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
   }
+  mesh.triangles = std::move(fan);
   if (!faceIds)
   {
     return mesh;

@@ -475,7 +475,9 @@ int vtkVesselMorphFilter::RequestData(
     }
     if (this->CheckQuality)
     {
-      const std::vector<vesselmorph::meshing::Triangle> triangles(model.Mesh.triangles.begin(), model.Mesh.triangles.end());
+      std::vector<vesselmorph::meshing::Triangle> triangles(model.Mesh.triangles.size());
+      std::transform(model.Mesh.triangles.begin(), model.Mesh.triangles.end(), triangles.begin(),
+        [](const vesselmorph::Triangle& t) { return vesselmorph::meshing::Triangle{ t[0], t[1], t[2] }; });
       if (!this->Model->InputQuality)
       {
         this->Model->InputQuality = vesselmorph::meshing::measureSurface(plainPoints(model.Mesh.points), triangles);

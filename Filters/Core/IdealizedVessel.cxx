@@ -215,7 +215,7 @@ SurfaceMesh sweptTube(const IdealizedCenterline& c, int resolution)
       mesh.points.push_back(c.points[i] + c.radius[i] * (std::cos(a) * normal + std::sin(a) * binormal));
     }
   }
-  auto ring = [m](size_t i, int j) { return static_cast<std::int64_t>(i * m + (j % m)); };
+  auto ring = [m](size_t i, int j) { return static_cast<std::uint32_t>(i * m + (j % m)); };
   for (size_t i = 0; i + 1 < n; ++i)
   {
     for (int j = 0; j < m; ++j)
@@ -231,12 +231,12 @@ SurfaceMesh sweptTube(const IdealizedCenterline& c, int resolution)
   {
     const size_t i = end == 0 ? 0 : n - 1;
     const int faceId = 2 + end;
-    std::vector<std::int64_t> outer(m);
+    std::vector<std::uint32_t> outer(m);
     for (int j = 0; j < m; ++j)
     {
       outer[j] = ring(i, j);
     }
-    auto addTriangle = [&](std::int64_t a, std::int64_t b, std::int64_t d) {
+    auto addTriangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t d) {
       // Outlet caps face +t with (centre side first) counter-clockwise order; the inlet is mirrored.
       if (end == 0)
       {
@@ -250,10 +250,10 @@ SurfaceMesh sweptTube(const IdealizedCenterline& c, int resolution)
     };
     for (int k = rings - 1; k >= 1; --k)
     {
-      std::vector<std::int64_t> inner(m);
+      std::vector<std::uint32_t> inner(m);
       for (int j = 0; j < m; ++j)
       {
-        inner[j] = static_cast<std::int64_t>(mesh.points.size());
+        inner[j] = static_cast<std::uint32_t>(mesh.points.size());
         mesh.points.push_back(c.points[i] + (static_cast<double>(k) / rings) * (mesh.points[outer[j]] - c.points[i]));
       }
       for (int j = 0; j < m; ++j)
@@ -263,7 +263,7 @@ SurfaceMesh sweptTube(const IdealizedCenterline& c, int resolution)
       }
       outer = inner;
     }
-    const auto centre = static_cast<std::int64_t>(mesh.points.size());
+    const auto centre = static_cast<std::uint32_t>(mesh.points.size());
     mesh.points.push_back(c.points[i]);
     for (int j = 0; j < m; ++j)
     {

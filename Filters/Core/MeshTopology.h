@@ -11,7 +11,7 @@
 
 namespace vesselmorph
 {
-using Triangle = std::array<std::int64_t, 3>;
+using Triangle = std::array<std::uint32_t, 3>;
 
 /** @brief Edge counts of a triangle mesh: a closed 2-manifold has neither kind. */
 struct EdgeReport

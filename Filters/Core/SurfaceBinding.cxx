@@ -264,7 +264,7 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
       stack.pop_back();
       for (auto id : mesh.triangles[t])
       {
-        auto corner = std::lower_bound(corners.begin(), corners.end(), std::make_pair(id, -1));
+        auto corner = std::lower_bound(corners.begin(), corners.end(), std::make_pair(std::int64_t(id), -1));
         for (; corner != corners.end() && corner->first == id; ++corner)
         {
           const int u = corner->second;

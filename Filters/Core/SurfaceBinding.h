@@ -1,6 +1,7 @@
 #ifndef vesselmorph_SurfaceBinding_h
 #define vesselmorph_SurfaceBinding_h
 
+#include "MeshTopology.h"
 #include "SharedArray.h"
 #include "VesselTree.h"
 
@@ -17,7 +18,7 @@ namespace vesselmorph
 struct SurfaceMesh
 {
   SharedArray<Vec3> points;
-  SharedArray<std::array<std::int64_t, 3>> triangles;
+  SharedArray<Triangle> triangles;
   SharedArray<int> faceIds; // ModelFaceID / CellEntityIds per triangle, or empty
 };
 

@@ -135,6 +135,15 @@ TEST(BadInput, NaNSurfacePoint)
   expectRefusal(stenosis(), v.surface, v.centerlines, "surface point 5 is not finite");
 }
 
+TEST(BadInput, PolygonWithAPointIdOutOfRange)
+{
+  auto v = straightVessel();
+  vtkIdType cell[3] = { 0, 1, v.surface->GetNumberOfPoints() + 7 };
+  v.surface->GetPolys()->ReplaceCellAtId(3, 3, cell);
+  expectRefusal(stenosis(), v.surface, v.centerlines,
+    "polygon 3 refers to point " + std::to_string(v.surface->GetNumberOfPoints() + 7));
+}
+
 TEST(BadInput, CenterlineWithOnePoint)
 {
   auto v = straightVessel();

@@ -106,9 +106,9 @@ TEST(MeshTopology, TriangleNeighboursShareTheirEdge)
   // (an edge between two wall triangles)
   const auto before = triangleNeighbours(wall, mesh.points.size());
   const Triangle inner = wall[before[0][0] >= 0 ? 0 : 1];
-  const std::int64_t a = inner[0], b = inner[1];
+  const std::uint32_t a = inner[0], b = inner[1];
   ASSERT_GE(before[before[0][0] >= 0 ? 0 : 1][0], 0);
-  wall.push_back({ a, b, static_cast<std::int64_t>(mesh.points.size()) });
+  wall.push_back({ a, b, static_cast<std::uint32_t>(mesh.points.size()) });
   int open = 0, nonManifold = 0;
   const auto wallAcross = triangleNeighbours(wall, mesh.points.size() + 1);
   for (size_t t = 0; t < wall.size(); ++t)

@@ -88,7 +88,7 @@ VesselTree bifurcation(const TreeOptions& options = {})
 void addDisc(SurfaceMesh& mesh, int id, const Vec3& center, const Vec3& normal, double radius)
 {
   const Vec3 u = normal.unitOrthogonal(), v = normal.normalized().cross(u);
-  const auto c = static_cast<std::int64_t>(mesh.points.size());
+  const auto c = static_cast<std::uint32_t>(mesh.points.size());
   mesh.points.push_back(center);
   const int n = 16;
   for (int k = 0; k < n; ++k)
@@ -135,7 +135,7 @@ SurfaceMesh capDiscs(const VesselTree& tree)
   mesh.points.push_back(Vec3(2, 0, 2));
   mesh.points.push_back(Vec3(2, 0.1, 2));
   mesh.points.push_back(Vec3(2, 0, 2.1));
-  const auto w = static_cast<std::int64_t>(mesh.points.size());
+  const auto w = static_cast<std::uint32_t>(mesh.points.size());
   mesh.triangles.push_back({ w - 3, w - 2, w - 1 });
   mesh.faceIds.push_back(1);
   return mesh;
