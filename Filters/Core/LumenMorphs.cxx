@@ -532,9 +532,7 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, 
 
 CutTriangle cutTriangle(int t, const Triangle& tri, unsigned above)
 {
-  return { t,
-    { static_cast<std::uint32_t>(tri[0]), static_cast<std::uint32_t>(tri[1]), static_cast<std::uint32_t>(tri[2]) },
-    static_cast<unsigned char>(above) };
+  return { t, tri, static_cast<unsigned char>(above) };
 }
 
 /** The plane section of some triangles; `cut`, when given, receives those the plane cuts. */
@@ -596,7 +594,7 @@ void shareCorners(size_t count, CornersOf&& cornersOf, SharedCorners& out,
     const auto tri = cornersOf(j);
     for (int k = 0; k < 3; ++k)
     {
-      const auto id = static_cast<std::uint32_t>(tri[k]);
+      const std::uint32_t id = tri[k];
       size_t slot = slotOf(id);
       if (table[slot].first == Empty)
       {

@@ -297,7 +297,7 @@ struct PlaneSection
 struct CutTriangle
 {
   int triangle = -1;
-  std::array<std::uint32_t, 3> vertices{};
+  Triangle vertices{};
   unsigned char sides = 0;
 };
 
