@@ -1287,7 +1287,6 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
   parallelFor(near.size(), [&](size_t first, size_t last) {
     std::vector<CutTriangle> walked;
     std::vector<int> spanning;
-    SharedCorners spanningShared;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexTable;
     std::vector<double> distances;
     LoopPositions positions;
@@ -1377,20 +1376,27 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       {
         ++Spanning;
         summed.clear();
-        if (place.spanning.corners.empty())
+        if (!place.spanning.corners.empty())
         {
+          now = sharedCornersSection(after, place.spanning, plane, distances);
+        }
+        else
+        {
+          // Kept by their shared vertices within the budget (sharing them is worth it from the
+          // next update on), else cut as listed.
           Index.triangles(loc.branch, loc.s, place.margin, spanning);
-          shareCorners(spanning.size(), [&](size_t j) { return Mesh.triangles[spanning[j]]; }, spanningShared, vertexTable);
           if (Kept += spanning.size(); Kept > budget)
           {
             Kept -= spanning.size();
+            now = planeSection<Measure::AreaAndNearest>(after, Mesh.triangles, spanning, plane);
           }
           else
           {
-            place.spanning = spanningShared;
+            shareCorners(spanning.size(), [&](size_t j) { return Mesh.triangles[spanning[j]]; }, place.spanning, vertexTable);
+            place.spanning.vertices.shrink_to_fit();
+            now = sharedCornersSection(after, place.spanning, plane, distances);
           }
         }
-        now = sharedCornersSection(after, place.spanning.corners.empty() ? spanningShared : place.spanning, plane, distances);
       }
       if (!repeated && shared)
       {
