@@ -344,69 +344,157 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
 SegmentSearch::CellCandidates::CellCandidates(
   const std::vector<std::vector<Candidate>>& lists, const std::vector<Stored>& segments)
 {
-  size_t total = 0;
-  for (const auto& list : lists)
+  const size_t n = segments.size();
+  std::vector<int> leafOf(n); // of each segment of the constructor's list
+  for (size_t leaf = 0; leaf < n; ++leaf)
   {
-    total += (list.size() + Quad - 1) / Quad * Quad;
+    leafOf[segments[leaf].index] = static_cast<int>(leaf);
   }
-  for (auto* field : { &Least, &AX, &AY, &AZ, &ABX, &ABY, &ABZ, &InverseLength2, &RadiusA, &RadiusB })
+  auto followsOn = [](const Stored& earlier, const Stored& later) {
+    return (earlier.a + earlier.ab - later.a).squaredNorm() <= 1e-18 * earlier.ab.squaredNorm();
+  };
+  struct Chord
   {
-    field->resize(total);
-  }
-  Index.resize(total);
-  Start.reserve(lists.size() + 1);
-  size_t at = 0;
-  for (const auto& list : lists)
+    Vec3 a, ab;
+    double inverseLength2, deviation, inverseMaxRadius2;
+  };
+  auto distanceFrom = [](const Chord& chord, const Vec3& p) {
+    const double t = std::clamp((p - chord.a).dot(chord.ab) * chord.inverseLength2, 0.0, 1.0);
+    return (chord.a + t * chord.ab - p).norm();
+  };
+  std::vector<Chord> chords;
+  std::vector<int> runOf(n); // of each segment in leaf order
+  for (size_t first = 0; first < n;)
   {
-    Start.push_back(at);
-    const size_t padded = (list.size() + Quad - 1) / Quad * Quad;
-    for (size_t k = 0; k < padded; ++k, ++at)
+    size_t count = 1;
+    while (count < Quad && first + count < n && followsOn(segments[leafOf[first + count - 1]], segments[leafOf[first + count]]))
+    {
+      ++count;
+    }
+    const Stored& start = segments[leafOf[first]];
+    const Stored& end = segments[leafOf[first + count - 1]];
+    Chord chord{ start.a, end.a + end.ab - start.a, 0.0, 0.0, 0.0 };
+    const double length2 = chord.ab.squaredNorm();
+    chord.inverseLength2 = length2 > 0.0 ? 1.0 / length2 : 0.0;
+    double maxRadius = 0.0, scale = 0.0;
+    for (size_t k = 0; k < count; ++k)
+    {
+      const Stored& s = segments[leafOf[first + k]];
+      for (const Vec3& p : { s.a, Vec3(s.a + s.ab) })
+      {
+        chord.deviation = std::max(chord.deviation, distanceFrom(chord, p));
+        scale = std::max(scale, p.cwiseAbs().maxCoeff());
+      }
+      maxRadius = std::max({ maxRadius, std::abs(s.radiusA), std::abs(s.radiusB) });
+      runOf[leafOf[first + k]] = static_cast<int>(chords.size());
+    }
+    // (margins far above the roundings of these distances and of the scores they bound)
+    chord.deviation = chord.deviation * (1.0 + 1e-9) + 1e-9 * scale;
+    chord.inverseMaxRadius2 = 1.0 / (maxRadius * maxRadius); // (infinite for zero radii: scored, never winning)
+    chords.push_back(chord);
+    for (size_t k = 0; k < Quad; ++k)
     {
       // (padded with copies of the last, which can only tie with it: the lower index wins ties anyway)
-      const Candidate& candidate = list[std::min(k, list.size() - 1)];
-      const Stored& segment = segments[candidate.segment];
-      Least[at] = k < list.size() ? candidate.leastScore2 : std::numeric_limits<double>::infinity();
-      AX[at] = segment.a.x(), AY[at] = segment.a.y(), AZ[at] = segment.a.z();
-      ABX[at] = segment.ab.x(), ABY[at] = segment.ab.y(), ABZ[at] = segment.ab.z();
-      InverseLength2[at] = segment.inverseLength2;
-      RadiusA[at] = segment.radiusA, RadiusB[at] = segment.radiusB;
-      Index[at] = segment.index;
+      const Stored& s = segments[leafOf[first + std::min(k, count - 1)]];
+      AX.push_back(s.a.x()), AY.push_back(s.a.y()), AZ.push_back(s.a.z());
+      ABX.push_back(s.ab.x()), ABY.push_back(s.ab.y()), ABZ.push_back(s.ab.z());
+      InverseLength2.push_back(s.inverseLength2);
+      RadiusA.push_back(s.radiusA), RadiusB.push_back(s.radiusB);
+      Index.push_back(s.index);
+    }
+    first += count;
+  }
+  // A cell's runs in the order of their first candidate, whose least score is the run's there.
+  std::vector<size_t> listedIn(chords.size(), lists.size());
+  std::vector<std::pair<double, int>> runs;
+  Start.reserve(lists.size() + 1);
+  for (size_t cell = 0; cell < lists.size(); ++cell)
+  {
+    Start.push_back(Least.size());
+    runs.clear();
+    for (const Candidate& candidate : lists[cell])
+    {
+      const int r = runOf[candidate.segment];
+      if (listedIn[r] != cell)
+      {
+        listedIn[r] = cell;
+        runs.push_back({ candidate.leastScore2, r });
+      }
+    }
+    const size_t padded = (runs.size() + Quad - 1) / Quad * Quad;
+    for (size_t k = 0; k < padded; ++k)
+    {
+      const auto [least, r] = runs[std::min(k, runs.size() - 1)];
+      const Chord& chord = chords[r];
+      Least.push_back(k < runs.size() ? least : std::numeric_limits<double>::infinity());
+      ChordAX.push_back(chord.a.x()), ChordAY.push_back(chord.a.y()), ChordAZ.push_back(chord.a.z());
+      ChordABX.push_back(chord.ab.x()), ChordABY.push_back(chord.ab.y()), ChordABZ.push_back(chord.ab.z());
+      ChordInverseLength2.push_back(chord.inverseLength2);
+      Deviation.push_back(chord.deviation);
+      InverseMaxRadius2.push_back(chord.inverseMaxRadius2);
+      Run.push_back(r);
     }
   }
-  Start.push_back(at);
+  Start.push_back(Least.size());
+}
+
+namespace
+{
+using Lanes = Eigen::Array<double, 4, 1>;
+Eigen::Map<const Lanes> lanes(const std::vector<double>& field, size_t k) { return Eigen::Map<const Lanes>(&field[k]); }
+}
+
+inline void SegmentSearch::CellCandidates::scoreRun(
+  int r, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const
+{
+  // score()'s arithmetic, the run's four segments at once in vector lanes (the same roundings).
+  const size_t k = static_cast<size_t>(r) * Quad;
+  const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
+  const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
+  const Lanes t =
+    (((q.x() - ax) * abx + (q.y() - ay) * aby + (q.z() - az) * abz) * lanes(InverseLength2, k)).max(0.0).min(1.0);
+  const Lanes dx = ax + t * abx - q.x(), dy = ay + t * aby - q.y(), dz = az + t * abz - q.z();
+  const Lanes d2 = dx * dx + dy * dy + dz * dz;
+  const Lanes radius = (1.0 - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
+  const Lanes score2 = d2 / (radius * radius);
+  for (int j = 0; j < Quad; ++j)
+  {
+    if (score2[j] < bestScore2 || (score2[j] == bestScore2 && Index[k + j] < best.segment))
+    {
+      bestScore2 = score2[j];
+      bestDistance2 = d2[j];
+      best.segment = Index[k + j];
+      best.t = t[j];
+    }
+  }
 }
 
 SegmentSearch::Nearest SegmentSearch::CellCandidates::nearest(size_t cell, const Vec3& q) const
 {
-  // score()'s arithmetic, four candidates at a time in vector lanes (the same roundings), and
-  // its choices in the list's order.
-  using Lanes = Eigen::Array<double, Quad, 1>;
-  auto lanes = [](const std::vector<double>& field, size_t k) { return Eigen::Map<const Lanes>(&field[k]); };
+  // The cell's runs in the list's order, four chords at a time in vector lanes; a run is scored
+  // unless its bound at q is above the best so far, and none is after one whose least is.
   Nearest best;
   double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
   for (size_t k = Start[cell]; k < Start[cell + 1]; k += Quad)
   {
-    const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
-    const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
-    const Lanes t =
-      (((q.x() - ax) * abx + (q.y() - ay) * aby + (q.z() - az) * abz) * lanes(InverseLength2, k)).max(0.0).min(1.0);
+    const Lanes ax = lanes(ChordAX, k), ay = lanes(ChordAY, k), az = lanes(ChordAZ, k);
+    const Lanes abx = lanes(ChordABX, k), aby = lanes(ChordABY, k), abz = lanes(ChordABZ, k);
+    const Lanes t = (((q.x() - ax) * abx + (q.y() - ay) * aby + (q.z() - az) * abz) * lanes(ChordInverseLength2, k))
+                      .max(0.0)
+                      .min(1.0);
     const Lanes dx = ax + t * abx - q.x(), dy = ay + t * aby - q.y(), dz = az + t * abz - q.z();
-    const Lanes d2 = dx * dx + dy * dy + dz * dz;
-    const Lanes r = (1.0 - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
-    const Lanes score2 = d2 / (r * r);
-    for (int j = 0; j < Quad; ++j)
+    const Lanes gap = ((dx * dx + dy * dy + dz * dz).sqrt() * (1.0 - 1e-9) - lanes(Deviation, k)).max(0.0);
+    const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * (1.0 - 1e-9);
+    for (size_t j = 0; j < Quad; ++j)
     {
       if (Least[k + j] > bestScore2)
       {
         best.distance = std::sqrt(bestDistance2);
         return best; // nor can any after it
       }
-      if (score2[j] < bestScore2 || (score2[j] == bestScore2 && Index[k + j] < best.segment))
+      if (!(bound2[j] > bestScore2))
       {
-        bestScore2 = score2[j];
-        bestDistance2 = d2[j];
-        best.segment = Index[k + j];
-        best.t = t[j];
+        scoreRun(Run[k + j], q, best, bestScore2, bestDistance2);
       }
     }
   }

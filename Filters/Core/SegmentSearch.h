@@ -50,7 +50,8 @@ public:
    * The nearest segment of each of many points, the answers nearest() gives to the bit, in one
    * sweep: the points fall into grid cells of about `cellSize` (0: from the radii), each cell
    * lists once the segments that can win somewhere in it, by their least possible score, and
-   * each point scores those in turn until none left can beat its best. `found(i, nearest)` is
+   * each point scores those in turn (a run of them at a time, unless a bound at the point rules
+   * the run out) until none left can beat its best. `found(i, nearest)` is
    * called for each point i that `wanted(i)`, possibly on several threads.
    */
   void nearestOfEach(ArrayView<Vec3> points, const std::function<bool(size_t)>& wanted,
@@ -82,8 +83,14 @@ private:
   /** The segments that can be nearest somewhere in the box [lo, hi], by their least possible score. */
   void candidates(const Vec3& lo, const Vec3& hi, std::vector<Candidate>& out) const;
   /**
-   * @brief The candidate lists of the cells of nearestOfEach() with their segments' data, one
-   * array per field, each list padded to whole groups of four (scored together).
+   * @brief The candidate lists of the cells of nearestOfEach(), by runs of up to four segments
+   * that follow on from one another in the constructor's list (a branch's consecutive pieces).
+   *
+   * A run's points all lie within its deviation of its chord, so a point's distance from the
+   * chord less that deviation, over the run's largest radius, bounds its score from below: one
+   * bound tells a point it need not score the run's four segments. A cell lists the runs of its
+   * candidate segments, by their least possible score there; each list and the runs' segments
+   * are laid out one array per field, scored four at a time in vector lanes.
    */
   class CellCandidates
   {
@@ -93,11 +100,20 @@ private:
     Nearest nearest(size_t cell, const Vec3& q) const;
 
   private:
-    static constexpr int Quad = 4;
-    std::vector<size_t> Start; // cell k's: [Start[k], Start[k + 1])
+    static constexpr int Quad = 4; // segments a run at most, and runs of a list scored together
+    /** Scores run r's segments for q, keeping the best as nearest() does. */
+    void scoreRun(int r, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const;
     // (plain vectors: scratch of one binding, a dozen blocks that would crowd out the huge ones kept for reuse)
-    std::vector<double> Least, AX, AY, AZ, ABX, ABY, ABZ, InverseLength2, RadiusA, RadiusB;
+    // The runs' segments, run r's at [Quad r, Quad (r + 1)), padded with copies of its last.
+    std::vector<double> AX, AY, AZ, ABX, ABY, ABZ, InverseLength2, RadiusA, RadiusB;
     std::vector<int> Index;
+    // The cells' lists of runs, cell k's at [Start[k], Start[k + 1]), each padded to whole quads:
+    // least score in the cell, the run's chord (from AX to AX + ABX, ...), its deviation from
+    // it (with the margin its roundings need) and 1 / its largest radius squared.
+    std::vector<size_t> Start;
+    std::vector<double> Least, ChordAX, ChordAY, ChordAZ, ChordABX, ChordABY, ChordABZ, ChordInverseLength2,
+      Deviation, InverseMaxRadius2;
+    std::vector<int> Run;
   };
   /** Scores segment s (in leaf order) for q, keeping the best as nearest() does. */
   void score(int s, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const;

@@ -112,16 +112,22 @@ TEST(SegmentSearch, MatchesBruteForceByDistanceOverRadius)
 
 TEST(SegmentSearch, AllPointsAtOnceGiveEachPointsAnswer)
 {
-  // Points around a random polyline with radii from 0.1 to 2 (a segment of zero radius among
-  // them), some unwanted, one not finite: every wanted point gets nearest()'s answer to the bit,
-  // once, with cells of the default size, smaller and larger; then with a radius that is not finite.
+  // Points around random polylines (a zigzag that jumps every 11 segments, so that runs of
+  // segments following on from one another break) with radii from 0.1 to 2 (a segment of zero
+  // radius and one of zero length among them), some unwanted, one not finite: every wanted point
+  // gets nearest()'s answer to the bit, once, with cells of the default size, smaller and
+  // larger; then with a radius that is not finite.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1), radius(0.1, 2.0);
   std::vector<RadiusSegment> segments;
   Vec3 at = Vec3::Zero();
   for (int i = 0; i < 400; ++i)
   {
-    const Vec3 next = at + 0.3 * Vec3(u(rng), u(rng), u(rng));
+    if (i % 11 == 10)
+    {
+      at += Vec3(u(rng), u(rng), u(rng));
+    }
+    const Vec3 next = i == 30 ? at : Vec3(at + 0.3 * Vec3(u(rng), u(rng), u(rng)));
     segments.push_back({ at, next, radius(rng), radius(rng) });
     at = next;
   }
