@@ -10,84 +10,117 @@ namespace vesselmorph
 {
 namespace
 {
-constexpr int LeafSize = 16;
+constexpr int LeafRuns = 4;
 // Median splits keep the tree balanced: a search holds at most its depth plus one pending nodes.
 constexpr int MaxPending = 64;
 }
 
 SegmentSearch::SegmentSearch(const std::vector<RadiusSegment>& segments)
 {
-  std::vector<Stored> stored;
-  stored.reserve(segments.size());
-  for (size_t i = 0; i < segments.size(); ++i)
+  std::vector<double> radii;
+  for (const auto& s : segments)
   {
-    const auto& s = segments[i];
     const Vec3 ab = s.b - s.a;
     const double length2 = ab.squaredNorm();
-    stored.push_back({ s.a, ab, length2 > 0.0 ? 1.0 / length2 : 0.0, s.radiusA, s.radiusB, static_cast<int>(i) });
-  }
-  if (!stored.empty())
-  {
-    Nodes.reserve(2 * stored.size() / LeafSize + 2);
-    build(stored, 0, static_cast<int>(stored.size()));
-  }
-  Segments = std::move(stored);
-  for (const Stored& s : Segments)
-  {
-    const double a = std::abs(s.radiusA), b = std::abs(s.radiusB);
-    const double smaller = (s.radiusA > 0.0) == (s.radiusB > 0.0) ? std::min(a, b) : 0.0;
-    InverseRadii.push_back({ 1.0 / std::max(a, b), 1.0 / smaller });
-  }
-  std::vector<double> radii;
-  for (const auto& segment : segments)
-  {
-    AllRadiiFinite = AllRadiiFinite && std::isfinite(segment.radiusA) && std::isfinite(segment.radiusB);
-    radii.push_back(std::abs(segment.radiusA));
+    Segments.push_back({ s.a, ab, length2 > 0.0 ? 1.0 / length2 : 0.0, s.radiusA, s.radiusB });
+    AllRadiiFinite = AllRadiiFinite && std::isfinite(s.radiusA) && std::isfinite(s.radiusB);
+    radii.push_back(std::abs(s.radiusA));
   }
   if (!radii.empty())
   {
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     MedianRadius = radii[radii.size() / 2];
   }
+  const int n = static_cast<int>(segments.size());
+  for (int first = 0; first < n;)
+  {
+    int count = 1;
+    while (count < RunLength && first + count < n && segments[first + count - 1].b == segments[first + count].a)
+    {
+      ++count;
+    }
+    Runs.push_back(makeRun(segments, first, count));
+    first += count;
+  }
+  if (!Runs.empty())
+  {
+    Nodes.reserve(2 * Runs.size() / LeafRuns + 2);
+    build(0, static_cast<int>(Runs.size()));
+  }
 }
 
-int SegmentSearch::build(std::vector<Stored>& segments, int begin, int end)
+double SegmentSearch::chordDistance(const Run& run, const Vec3& p)
+{
+  const double t = std::clamp((p - run.a).dot(run.ab) * run.inverseLength2, 0.0, 1.0);
+  return (run.a + t * run.ab - p).norm();
+}
+
+SegmentSearch::Run SegmentSearch::makeRun(const std::vector<RadiusSegment>& segments, int first, int count)
+{
+  const RadiusSegment& start = segments[first];
+  Run run{ start.a, segments[first + count - 1].b - start.a, 0.0, 0.0, 0.0, 0.0, 0.0, first, count };
+  const double length2 = run.ab.squaredNorm();
+  run.inverseLength2 = length2 > 0.0 ? 1.0 / length2 : 0.0;
+  double scale = 0.0, minRadius = std::numeric_limits<double>::infinity();
+  bool oneSign = true;
+  for (int i = first; i < first + count; ++i)
+  {
+    const RadiusSegment& s = segments[i];
+    for (const Vec3& p : { s.a, s.b })
+    {
+      run.deviation = std::max(run.deviation, chordDistance(run, p));
+      scale = std::max(scale, p.cwiseAbs().maxCoeff());
+    }
+    run.maxRadius = std::max({ run.maxRadius, std::abs(s.radiusA), std::abs(s.radiusB) });
+    minRadius = std::min({ minRadius, std::abs(s.radiusA), std::abs(s.radiusB) });
+    oneSign = oneSign && (s.radiusA > 0.0) == (start.radiusA > 0.0) && (s.radiusB > 0.0) == (start.radiusA > 0.0);
+  }
+  // (margins far above the roundings of these distances and of the scores they bound)
+  run.deviation = run.deviation * (1.0 + 1e-9) + 1e-9 * scale;
+  run.inverseMaxRadius = 1.0 / run.maxRadius; // infinite for zero radii: nothing there wins
+  run.inverseMinRadius = oneSign ? 1.0 / minRadius : std::numeric_limits<double>::infinity();
+  return run;
+}
+
+int SegmentSearch::build(int begin, int end)
 {
   Node node;
-  node.lo = node.hi = segments[begin].a;
+  node.lo = node.hi = Runs[begin].a;
   node.maxRadius2 = 0.0;
   Vec3 centreLo = Vec3::Constant(std::numeric_limits<double>::infinity()), centreHi = -centreLo;
-  for (int i = begin; i < end; ++i)
+  for (int r = begin; r < end; ++r)
   {
-    const auto& s = segments[i];
-    const Vec3 b = s.a + s.ab;
-    node.lo = node.lo.cwiseMin(s.a).cwiseMin(b);
-    node.hi = node.hi.cwiseMax(s.a).cwiseMax(b);
-    node.maxRadius2 = std::max({ node.maxRadius2, s.radiusA * s.radiusA, s.radiusB * s.radiusB });
-    const Vec3 centre = s.a + 0.5 * s.ab;
+    const Run& run = Runs[r];
+    for (int i = run.first; i < run.first + run.count; ++i)
+    {
+      const Stored& s = Segments[i];
+      node.lo = node.lo.cwiseMin(s.a).cwiseMin(s.a + s.ab);
+      node.hi = node.hi.cwiseMax(s.a).cwiseMax(s.a + s.ab);
+    }
+    node.maxRadius2 = std::max(node.maxRadius2, run.maxRadius * run.maxRadius);
+    const Vec3 centre = run.a + 0.5 * run.ab;
     centreLo = centreLo.cwiseMin(centre);
     centreHi = centreHi.cwiseMax(centre);
   }
   node.inverseMaxRadius2 = 1.0 / node.maxRadius2; // infinite for zero radii: nothing there wins
   const int id = static_cast<int>(Nodes.size());
   Nodes.push_back(node);
-  if (end - begin <= LeafSize)
+  if (end - begin <= LeafRuns)
   {
     Nodes[id].first = begin;
     Nodes[id].count = end - begin;
     return id;
   }
-  // Halve along the longest extent of the segments' midpoints.
+  // Halve along the longest extent of the chords' midpoints.
   int axis = 0;
   (centreHi - centreLo).maxCoeff(&axis);
   const int mid = begin + (end - begin) / 2;
-  std::nth_element(segments.begin() + begin, segments.begin() + mid, segments.begin() + end,
-    [axis](const Stored& x, const Stored& y) {
-      const double cx = x.a[axis] + 0.5 * x.ab[axis], cy = y.a[axis] + 0.5 * y.ab[axis];
-      return cx < cy || (cx == cy && x.index < y.index);
-    });
-  const int left = build(segments, begin, mid);
-  const int right = build(segments, mid, end);
+  std::nth_element(Runs.begin() + begin, Runs.begin() + mid, Runs.begin() + end, [axis](const Run& x, const Run& y) {
+    const double cx = x.a[axis] + 0.5 * x.ab[axis], cy = y.a[axis] + 0.5 * y.ab[axis];
+    return cx < cy || (cx == cy && x.first < y.first);
+  });
+  const int left = build(begin, mid);
+  const int right = build(mid, end);
   Nodes[id].left = left;
   Nodes[id].right = right;
   return id;
@@ -107,11 +140,11 @@ inline void SegmentSearch::score(int i, const Vec3& q, Nearest& best, double& be
     return;
   }
   const double score2 = d2 / r2;
-  if (score2 < bestScore2 || (score2 == bestScore2 && s.index < best.segment))
+  if (score2 < bestScore2 || (score2 == bestScore2 && i < best.segment))
   {
     bestScore2 = score2;
     bestDistance2 = d2;
-    best.segment = s.index;
+    best.segment = i;
     best.t = t;
   }
 }
@@ -147,9 +180,12 @@ SegmentSearch::Nearest SegmentSearch::nearest(const Vec3& q) const
     const Node& node = Nodes[pending.node];
     if (node.count > 0)
     {
-      for (int i = node.first; i < node.first + node.count; ++i)
+      for (int r = node.first; r < node.first + node.count; ++r)
       {
-        score(i, q, best, bestScore2, bestDistance2);
+        for (int i = Runs[r].first; i < Runs[r].first + Runs[r].count; ++i)
+        {
+          score(i, q, best, bestScore2, bestDistance2);
+        }
       }
       continue;
     }
@@ -173,9 +209,11 @@ SegmentSearch::Nearest SegmentSearch::nearest(const Vec3& q) const
 
 void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candidate>& out) const
 {
-  // A point q of the box lies within h of its centre c, so a segment scores at q at least
-  // (d(c) - h) / (its larger radius) and at most (d(c) + h) / (its smaller one). The margins
-  // cover the roundings of these bounds.
+  // A point q of the box lies within h of its centre c, so a run scores at q at least
+  // (d(c) - deviation - h) / (its largest radius), d(c) the distance from c to its chord; and
+  // at most (d(c) + deviation + h) / (its smallest): some point of the run lies within its
+  // deviation of the chord's point nearest c (the run goes from one end of its chord to the
+  // other). The margins cover the roundings of these bounds.
   out.clear();
   const Vec3 c = 0.5 * (lo + hi);
   const double h = 0.5 * (hi - lo).norm() * (1.0 + 1e-9) + 1e-300;
@@ -201,21 +239,19 @@ void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candi
     const Node& node = Nodes[pending.node];
     if (node.count > 0)
     {
-      for (int i = node.first; i < node.first + node.count; ++i)
+      for (int r = node.first; r < node.first + node.count; ++r)
       {
-        const auto [inverseLarger, inverseSmaller] = InverseRadii[i];
-        if (!(inverseLarger < std::numeric_limits<double>::infinity()))
+        const Run& run = Runs[r];
+        if (!(run.inverseMaxRadius < std::numeric_limits<double>::infinity()))
         {
           continue; // scores infinite or undefined everywhere: never nearest
         }
-        const Stored& s = Segments[i];
-        const double t = std::clamp((c - s.a).dot(s.ab) * s.inverseLength2, 0.0, 1.0);
-        const double d = (s.a + t * s.ab - c).norm();
-        most = std::min(most, (d + h) * inverseSmaller * (1.0 + 1e-9)); // (infinite for a zero or changing sign)
-        const double least = std::max(0.0, d - h) * inverseLarger * (1.0 - 1e-9);
+        const double d = chordDistance(run, c);
+        most = std::min(most, (d + run.deviation + h) * run.inverseMinRadius * (1.0 + 1e-9));
+        const double least = std::max(0.0, d - run.deviation - h) * run.inverseMaxRadius * (1.0 - 1e-9);
         if (least <= most)
         {
-          out.push_back({ least * least, i });
+          out.push_back({ least * least, r });
         }
       }
       continue;
@@ -237,7 +273,7 @@ void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candi
   out.erase(std::remove_if(out.begin(), out.end(), [most2](const Candidate& k) { return k.leastScore2 > most2; }),
     out.end());
   std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) {
-    return x.leastScore2 < y.leastScore2 || (x.leastScore2 == y.leastScore2 && x.segment < y.segment);
+    return x.leastScore2 < y.leastScore2 || (x.leastScore2 == y.leastScore2 && x.run < y.run);
   });
 }
 
@@ -325,7 +361,7 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
       candidates(boxes[k].lo, boxes[k].hi, lists[k]);
     }
   });
-  const CellCandidates cells(lists, Segments);
+  const CellCandidates cells(lists, *this);
   parallelFor(n, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
@@ -342,97 +378,38 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
 }
 
 SegmentSearch::CellCandidates::CellCandidates(
-  const std::vector<std::vector<Candidate>>& lists, const std::vector<Stored>& segments)
+  const std::vector<std::vector<Candidate>>& lists, const SegmentSearch& search)
 {
-  const size_t n = segments.size();
-  std::vector<int> leafOf(n); // of each segment of the constructor's list
-  for (size_t leaf = 0; leaf < n; ++leaf)
+  for (const Run& run : search.Runs)
   {
-    leafOf[segments[leaf].index] = static_cast<int>(leaf);
-  }
-  auto followsOn = [](const Stored& earlier, const Stored& later) {
-    return (earlier.a + earlier.ab - later.a).squaredNorm() <= 1e-18 * earlier.ab.squaredNorm();
-  };
-  struct Chord
-  {
-    Vec3 a, ab;
-    double inverseLength2, deviation, inverseMaxRadius2;
-  };
-  auto distanceFrom = [](const Chord& chord, const Vec3& p) {
-    const double t = std::clamp((p - chord.a).dot(chord.ab) * chord.inverseLength2, 0.0, 1.0);
-    return (chord.a + t * chord.ab - p).norm();
-  };
-  std::vector<Chord> chords;
-  std::vector<int> runOf(n); // of each segment in leaf order
-  for (size_t first = 0; first < n;)
-  {
-    size_t count = 1;
-    while (count < Quad && first + count < n && followsOn(segments[leafOf[first + count - 1]], segments[leafOf[first + count]]))
-    {
-      ++count;
-    }
-    const Stored& start = segments[leafOf[first]];
-    const Stored& end = segments[leafOf[first + count - 1]];
-    Chord chord{ start.a, end.a + end.ab - start.a, 0.0, 0.0, 0.0 };
-    const double length2 = chord.ab.squaredNorm();
-    chord.inverseLength2 = length2 > 0.0 ? 1.0 / length2 : 0.0;
-    double maxRadius = 0.0, scale = 0.0;
-    for (size_t k = 0; k < count; ++k)
-    {
-      const Stored& s = segments[leafOf[first + k]];
-      for (const Vec3& p : { s.a, Vec3(s.a + s.ab) })
-      {
-        chord.deviation = std::max(chord.deviation, distanceFrom(chord, p));
-        scale = std::max(scale, p.cwiseAbs().maxCoeff());
-      }
-      maxRadius = std::max({ maxRadius, std::abs(s.radiusA), std::abs(s.radiusB) });
-      runOf[leafOf[first + k]] = static_cast<int>(chords.size());
-    }
-    // (margins far above the roundings of these distances and of the scores they bound)
-    chord.deviation = chord.deviation * (1.0 + 1e-9) + 1e-9 * scale;
-    chord.inverseMaxRadius2 = 1.0 / (maxRadius * maxRadius); // (infinite for zero radii: scored, never winning)
-    chords.push_back(chord);
-    for (size_t k = 0; k < Quad; ++k)
+    for (int k = 0; k < Quad; ++k)
     {
       // (padded with copies of the last, which can only tie with it: the lower index wins ties anyway)
-      const Stored& s = segments[leafOf[first + std::min(k, count - 1)]];
+      const int i = run.first + std::min(k, run.count - 1);
+      const Stored& s = search.Segments[i];
       AX.push_back(s.a.x()), AY.push_back(s.a.y()), AZ.push_back(s.a.z());
       ABX.push_back(s.ab.x()), ABY.push_back(s.ab.y()), ABZ.push_back(s.ab.z());
       InverseLength2.push_back(s.inverseLength2);
       RadiusA.push_back(s.radiusA), RadiusB.push_back(s.radiusB);
-      Index.push_back(s.index);
+      Index.push_back(i);
     }
-    first += count;
   }
-  // A cell's runs in the order of their first candidate, whose least score is the run's there.
-  std::vector<size_t> listedIn(chords.size(), lists.size());
-  std::vector<std::pair<double, int>> runs;
   Start.reserve(lists.size() + 1);
-  for (size_t cell = 0; cell < lists.size(); ++cell)
+  for (const auto& list : lists)
   {
     Start.push_back(Least.size());
-    runs.clear();
-    for (const Candidate& candidate : lists[cell])
-    {
-      const int r = runOf[candidate.segment];
-      if (listedIn[r] != cell)
-      {
-        listedIn[r] = cell;
-        runs.push_back({ candidate.leastScore2, r });
-      }
-    }
-    const size_t padded = (runs.size() + Quad - 1) / Quad * Quad;
+    const size_t padded = (list.size() + Quad - 1) / Quad * Quad;
     for (size_t k = 0; k < padded; ++k)
     {
-      const auto [least, r] = runs[std::min(k, runs.size() - 1)];
-      const Chord& chord = chords[r];
-      Least.push_back(k < runs.size() ? least : std::numeric_limits<double>::infinity());
-      ChordAX.push_back(chord.a.x()), ChordAY.push_back(chord.a.y()), ChordAZ.push_back(chord.a.z());
-      ChordABX.push_back(chord.ab.x()), ChordABY.push_back(chord.ab.y()), ChordABZ.push_back(chord.ab.z());
-      ChordInverseLength2.push_back(chord.inverseLength2);
-      Deviation.push_back(chord.deviation);
-      InverseMaxRadius2.push_back(chord.inverseMaxRadius2);
-      Run.push_back(r);
+      const Candidate& candidate = list[std::min(k, list.size() - 1)];
+      const Run& run = search.Runs[candidate.run];
+      Least.push_back(k < list.size() ? candidate.leastScore2 : std::numeric_limits<double>::infinity());
+      ChordAX.push_back(run.a.x()), ChordAY.push_back(run.a.y()), ChordAZ.push_back(run.a.z());
+      ChordABX.push_back(run.ab.x()), ChordABY.push_back(run.ab.y()), ChordABZ.push_back(run.ab.z());
+      ChordInverseLength2.push_back(run.inverseLength2);
+      Deviation.push_back(run.deviation);
+      InverseMaxRadius2.push_back(run.inverseMaxRadius * run.inverseMaxRadius);
+      RunIndex.push_back(candidate.run);
     }
   }
   Start.push_back(Least.size());
@@ -494,7 +471,7 @@ SegmentSearch::Nearest SegmentSearch::CellCandidates::nearest(size_t cell, const
       }
       if (!(bound2[j] > bestScore2))
       {
-        scoreRun(Run[k + j], q, best, bestScore2, bestDistance2);
+        scoreRun(RunIndex[k + j], q, best, bestScore2, bestDistance2);
       }
     }
   }

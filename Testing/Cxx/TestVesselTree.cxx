@@ -116,7 +116,7 @@ TEST(SegmentSearch, AllPointsAtOnceGiveEachPointsAnswer)
   // segments following on from one another break) with radii from 0.1 to 2 (a segment of zero
   // radius and one of zero length among them), some unwanted, one not finite: every wanted point
   // gets nearest()'s answer to the bit, once, with cells of the default size, smaller and
-  // larger; then with a radius that is not finite.
+  // larger, and with unit radii; then with a radius that is not finite.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1), radius(0.1, 2.0);
   std::vector<RadiusSegment> segments;
@@ -163,10 +163,39 @@ TEST(SegmentSearch, AllPointsAtOnceGiveEachPointsAnswer)
   {
     check(search, cellSize);
   }
+  std::vector<RadiusSegment> unitRadii = segments; // (plain distances: a run's radii tell its segments nothing apart)
+  for (auto& segment : unitRadii)
+  {
+    segment.radiusA = segment.radiusB = 1.0;
+  }
+  check(SegmentSearch(unitRadii), 0.0);
   points[7] = Vec3(1e308, -1e308, 0.0); // (the points' box overflows: no grid)
   check(search, 0.0);
   segments[40].radiusB = std::numeric_limits<double>::infinity();
   check(SegmentSearch(segments), 0.0);
+}
+
+TEST(SegmentSearch, RunsAreBoundedByTheirSegmentsNotTheirChords)
+{
+  // A V of two segments following on from one another (its chord along x, through the origin,
+  // the V itself 0.71 from it) and a straight segment 0.5 below: points near the origin are
+  // nearest the straight one, alone and all at once, though the V's chord passes through them.
+  const std::vector<RadiusSegment> segments = { { Vec3(-1, 0, 0), Vec3(0, 1, 0) }, { Vec3(0, 1, 0), Vec3(1, 0, 0) },
+    { Vec3(-1, -0.5, 0), Vec3(1, -0.5, 0) } };
+  const SegmentSearch search(segments);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 50; ++i)
+  {
+    points.push_back(Vec3(0.01 * (i % 5) - 0.02, 0.01 * (i % 7) - 0.03, 0.01 * (i % 3)));
+  }
+  std::vector<SegmentSearch::Nearest> answers(points.size());
+  search.nearestOfEach(points, [](size_t) { return true; }, [&](size_t i, const SegmentSearch::Nearest& n) { answers[i] = n; });
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    EXPECT_EQ(search.nearest(points[i]).segment, 2) << i;
+    EXPECT_EQ(answers[i].segment, 2) << i;
+    EXPECT_NEAR(answers[i].distance, std::hypot(points[i].y() + 0.5, points[i].z()), 1e-12) << i;
+  }
 }
 
 TEST(VesselTree, StraightTubeIsOneBranch)
