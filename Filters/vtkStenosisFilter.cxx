@@ -9,6 +9,19 @@
 
 vtkStandardNewMacro(vtkStenosisFilter);
 
+/** The band of one model's wall the last centre, width and profile reach (kept while only AreaReduction changes). */
+struct vtkStenosisReach
+{
+  unsigned long Generation = 0;
+  vesselmorph::TreePoint Center;
+  double Width = 0.0;
+  vesselmorph::StenosisProfile Profile = vesselmorph::StenosisProfile::Gaussian;
+  vesselmorph::StenosisBand Band;
+};
+
+vtkStenosisFilter::vtkStenosisFilter() = default;
+vtkStenosisFilter::~vtkStenosisFilter() = default;
+
 void vtkStenosisFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result)
 {
   const auto where = vesselmorph::locateNearVessel(model.Tree, Eigen::Vector3d(this->Center), "Center");
@@ -17,7 +30,17 @@ void vtkStenosisFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
   p.areaReduction = this->AreaReduction;
   p.width = this->Width;
   p.profile = static_cast<vesselmorph::StenosisProfile>(this->Profile);
-  result.Points = vesselmorph::applyStenosis(model.Tree, model.Binding, model.Mesh, p, std::move(result.Points));
+  vesselmorph::validate(p);
+  if (!this->Reach || this->Reach->Generation != model.Generation || this->Reach->Center.branch != p.center.branch ||
+    this->Reach->Center.s != p.center.s || this->Reach->Width != p.width || this->Reach->Profile != p.profile)
+  {
+    this->Reach.reset(); // (its memory first)
+    auto reach = std::make_unique<vtkStenosisReach>();
+    reach->Band = vesselmorph::stenosisBand(model.Tree, model.Binding, model.Mesh, p);
+    reach->Generation = model.Generation, reach->Center = p.center, reach->Width = p.width, reach->Profile = p.profile;
+    this->Reach = std::move(reach);
+  }
+  result.Points = vesselmorph::applyStenosis(model.Mesh, this->Reach->Band, p, std::move(result.Points));
   const vesselmorph::TreeDistance distance(model.Tree, p.center);
   for (const auto& control : model.Tree.controlPoints())
   {

@@ -17,6 +17,10 @@
 
 #include "vtkVesselMorphFilter.h"
 
+#include <memory>
+
+struct vtkStenosisReach;
+
 class VESSELMORPHFILTERS_EXPORT vtkStenosisFilter : public vtkVesselMorphFilter
 {
 public:
@@ -55,8 +59,8 @@ public:
   ///@}
 
 protected:
-  vtkStenosisFilter() = default;
-  ~vtkStenosisFilter() override = default;
+  vtkStenosisFilter();
+  ~vtkStenosisFilter() override;
 
   void MorphSurface(const vtkVesselMorphModel& model, vtkVesselMorphResult& result) override;
   std::string FoldingAdvice() const override;
@@ -67,6 +71,7 @@ protected:
   int Profile = GAUSSIAN;
 
 private:
+  std::unique_ptr<vtkStenosisReach> Reach;
   vtkStenosisFilter(const vtkStenosisFilter&) = delete;
   void operator=(const vtkStenosisFilter&) = delete;
 };

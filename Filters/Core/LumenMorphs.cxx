@@ -96,44 +96,91 @@ void validate(const StenosisParameters& p)
   }
 }
 
-double stenosisScale(double u, const StenosisParameters& p)
+namespace
+{
+/** The stenosis profile at u: 1 at the centre, 0 from 4 sigma (Gaussian) or 2 sigma (cosine) on. */
+double stenosisProfile(double u, const StenosisParameters& p)
 {
   const double x = std::abs(u) / p.width;
-  double g = 0.0;
   if (p.profile == StenosisProfile::Gaussian)
   {
     // Shifted so that it reaches zero at 4 sigma: nothing beyond moves at all.
     const double floor = std::exp(-8.0);
-    g = x < 4.0 ? (std::exp(-0.5 * x * x) - floor) / (1.0 - floor) : 0.0;
+    return x < 4.0 ? (std::exp(-0.5 * x * x) - floor) / (1.0 - floor) : 0.0;
   }
-  else
-  {
-    g = x < 2.0 ? 0.5 * (1.0 + std::cos(Pi * x / 2.0)) : 0.0;
-  }
+  return x < 2.0 ? 0.5 * (1.0 + std::cos(Pi * x / 2.0)) : 0.0;
+}
+
+/** The scale factor where the profile is g. */
+double stenosisScaleFor(double g, const StenosisParameters& p)
+{
   const double centre = std::sqrt(1.0 - p.areaReduction / 100.0);
   return 1.0 - (1.0 - centre) * g;
 }
+}
+
+double stenosisScale(double u, const StenosisParameters& p) { return stenosisScaleFor(stenosisProfile(u, p), p); }
 
 HugeVector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
   const SurfaceMesh& mesh, const StenosisParameters& p, HugeVector<Vec3> storage)
 {
+  return applyStenosis(mesh, stenosisBand(tree, binding, mesh, p), p, std::move(storage));
+}
+
+StenosisBand stenosisBand(
+  const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh, const StenosisParameters& p)
+{
   validate(p);
   const TreeDistance along(tree, p.center);
-  HugeVector<Vec3> points = std::move(storage);
-  points.resize(mesh.points.size()); // every point is written in the parallel loop
   const auto& vertices = binding.vertices();
-  parallelFor(points.size(), [&](size_t begin, size_t end) {
+  HugeVector<double> profile(mesh.points.size());
+  parallelFor(profile.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
       const auto& v = vertices[i];
-      const double f = v.cap >= 0 || v.branch < 0 ? 1.0 : stenosisScale(along({ v.branch, v.s }), p);
-      if (f == 1.0)
+      profile[i] = v.cap >= 0 || v.branch < 0 ? 0.0 : stenosisProfile(along({ v.branch, v.s }), p);
+    }
+  });
+  StenosisBand band;
+  band.vertices.reserve(profile.size() - static_cast<size_t>(std::count(profile.begin(), profile.end(), 0.0)));
+  for (size_t i = 0; i < profile.size(); ++i)
+  {
+    if (profile[i] != 0.0)
+    {
+      band.vertices.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  band.projections.resize(band.vertices.size());
+  band.profile.resize(band.vertices.size());
+  parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k)
+    {
+      const auto& v = vertices[band.vertices[k]];
+      band.projections[k] = tree.position(v.branch, v.s);
+      band.profile[k] = profile[band.vertices[k]];
+    }
+  });
+  return band;
+}
+
+HugeVector<Vec3> applyStenosis(
+  const SurfaceMesh& mesh, const StenosisBand& band, const StenosisParameters& p, HugeVector<Vec3> storage)
+{
+  validate(p);
+  HugeVector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size());
+  parallelFor(points.size(), [&](size_t begin, size_t end) {
+    std::copy(&mesh.points[0] + begin, &mesh.points[0] + end, &points[0] + begin);
+  });
+  parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k)
+    {
+      const double f = stenosisScaleFor(band.profile[k], p);
+      if (f != 1.0)
       {
-        points[i] = mesh.points[i];
-        continue;
+        const Vec3& projection = band.projections[k];
+        points[band.vertices[k]] = projection + f * (mesh.points[band.vertices[k]] - projection);
       }
-      const Vec3 projection = tree.position(v.branch, v.s);
-      points[i] = projection + f * (mesh.points[i] - projection);
     }
   });
   return points;

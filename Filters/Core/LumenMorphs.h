@@ -71,6 +71,28 @@ void validate(const StenosisParameters& p);
 HugeVector<Vec3> applyStenosis(const VesselTree& tree, const SurfaceBinding& binding,
   const SurfaceMesh& mesh, const StenosisParameters& p, HugeVector<Vec3> storage = {});
 
+/**
+ * @brief The wall vertices a stenosis of one centre, width and profile moves (in increasing
+ * order), each with its centerline projection and its profile's value there (in (0, 1]).
+ */
+struct StenosisBand
+{
+  HugeVector<std::uint32_t> vertices;
+  HugeVector<Vec3> projections;
+  HugeVector<double> profile;
+};
+
+/** The band of p's centre, width and profile (its area reduction aside). */
+StenosisBand stenosisBand(
+  const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh, const StenosisParameters& p);
+
+/**
+ * applyStenosis() from a band of p's centre, width and profile: a new area reduction moves
+ * its vertices again without looking up the tree.
+ */
+HugeVector<Vec3> applyStenosis(
+  const SurfaceMesh& mesh, const StenosisBand& band, const StenosisParameters& p, HugeVector<Vec3> storage = {});
+
 /** @brief An aneurysm: sphere of influence (centre, radius R), falloff exponent, height. */
 struct AneurysmParameters
 {

@@ -15,9 +15,10 @@ tris = vt.triangles(surface)
 area_before = vt.section_area(surface, (0, 0, 10), (0, 0, 1))
 sigma = 1.5
 
+# One filter driven through the severities (it keeps the band its centre, width and profile reach).
+stenosis = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0.3, 0.2, 10.0], Width=sigma)
 for p in (30, 50, 70, 90):
-    stenosis = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1),
-                        Center=[0.3, 0.2, 10.0], AreaReduction=p, Width=sigma)
+    stenosis.AreaReduction = p
     out = vt.fetch(stenosis, 0)
     after = np.asarray(out.Points)
     ratio = vt.section_area(out, (0, 0, 10), (0, 0, 1)) / area_before
@@ -47,6 +48,15 @@ for p in (30, 50, 70, 90):
     vt.check(np.all(area[np.abs(z - 10) > 4 * sigma + 1] == area[0]), "p=%d: far centerline areas unchanged" % p)
     for array in ("BranchId", "Path", "GlobalNodeId", "CenterlineId"):
         vt.check(vt.has_array(c, "POINTS", array), "p=%d: centerline array %s passed" % (p, array))
+
+# The same filter with a new width, centre and profile: what a new filter of those settings gives, to the bit.
+for change in ({"Width": 2.5}, {"Center": [0.1, 0.0, 7.0]}, {"Profile": "Cosine"}, {"AreaReduction": 45}):
+    for name, value in change.items():
+        setattr(stenosis, name, value)
+    fresh = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=list(stenosis.Center),
+                     AreaReduction=stenosis.AreaReduction, Width=stenosis.Width, Profile=stenosis.Profile)
+    vt.check(np.array_equal(np.asarray(vt.fetch(stenosis, 0).Points), np.asarray(vt.fetch(fresh, 0).Points)),
+             "after %s: the driven filter's surface is a new filter's" % change)
 
 # Cosine profile: zero beyond 2 sigma, same exact centre.
 cosine = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 10],
