@@ -11,8 +11,9 @@
 vtkStandardNewMacro(vtkAneurysmFilter);
 
 /**
- * The outward wall normals of one model, kept while only the parameters change, and the wall's
- * distance from the last centre (kept while Height, Radius or Exponent change).
+ * The outward wall normals of one model, kept while only the parameters change; the wall's
+ * distance from the last centre (kept while Height, Radius or Exponent change); the band of
+ * vertices the last centre, radius and exponent reach (kept while only Height changes).
  */
 struct vtkAneurysmWall
 {
@@ -20,6 +21,9 @@ struct vtkAneurysmWall
   vesselmorph::HugeVector<vesselmorph::Vec3> OutwardNormals;
   vesselmorph::Vec3 NearestFrom = vesselmorph::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   double Nearest = 0.0;
+  vesselmorph::Vec3 BandCenter = vesselmorph::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  double BandRadius = 0.0, BandExponent = 0.0;
+  vesselmorph::AneurysmBand Band;
 };
 
 vtkAneurysmFilter::vtkAneurysmFilter() = default;
@@ -49,8 +53,15 @@ void vtkAneurysmFilter::MorphSurface(const vtkVesselMorphModel& model, vtkVessel
     this->Wall->Nearest = vesselmorph::nearestWallDistance(model.Binding, model.Mesh, p.center, *model.Pieces);
     this->Wall->NearestFrom = p.center;
   }
-  result.Points = vesselmorph::applyAneurysm(
-    model.Binding, model.Mesh, this->Wall->OutwardNormals, p, this->Wall->Nearest, std::move(result.Points));
+  vtkAneurysmWall& wall = *this->Wall;
+  if (p.center != wall.BandCenter || p.radius != wall.BandRadius || p.exponent != wall.BandExponent)
+  {
+    wall.Band = {}; // (its memory first; and no band is kept when the next refuses the parameters)
+    wall.BandCenter = vesselmorph::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    wall.Band = vesselmorph::aneurysmBand(model.Binding, model.Mesh, p, wall.Nearest);
+    wall.BandCenter = p.center, wall.BandRadius = p.radius, wall.BandExponent = p.exponent;
+  }
+  result.Points = vesselmorph::applyAneurysm(model.Mesh, wall.OutwardNormals, wall.Band, p, std::move(result.Points));
   for (const auto& control : model.Tree.controlPoints())
   {
     // The control point's cross-section reaches into the sphere of influence.

@@ -300,8 +300,13 @@ double nearestWallDistance(
 HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
   ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, double nearestWall, HugeVector<Vec3> storage)
 {
+  return applyAneurysm(mesh, outwardNormals, aneurysmBand(binding, mesh, p, nearestWall), p, std::move(storage));
+}
+
+AneurysmBand aneurysmBand(
+  const SurfaceBinding& binding, const SurfaceMesh& mesh, const AneurysmParameters& p, double nearestWall)
+{
   validate(p);
-  const auto& vertices = binding.vertices();
   if (!(nearestWall < p.radius))
   {
     std::ostringstream msg;
@@ -309,21 +314,44 @@ HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh&
         << "): increase Radius or move Center onto the vessel";
     throw InputError(msg.str());
   }
-  const double wMax = std::pow(1.0 - nearestWall / p.radius, p.exponent);
-  HugeVector<Vec3> points = std::move(storage);
-  points.resize(mesh.points.size()); // every point is written in the parallel loop
+  const auto& vertices = binding.vertices();
+  constexpr double Outside = -1.0;
+  HugeVector<double> weight(mesh.points.size());
   const double radius2 = p.radius * p.radius;
-  parallelFor(points.size(), [&](size_t begin, size_t end) {
+  parallelFor(weight.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
     {
-      points[i] = mesh.points[i];
       const double d2 = (mesh.points[i] - p.center).squaredNorm();
-      if (vertices[i].cap >= 0 || d2 >= radius2)
-      {
-        continue;
-      }
-      const double w = std::pow(1.0 - std::sqrt(d2) / p.radius, p.exponent);
-      points[i] += (p.height * w / wMax) * outwardNormals[i];
+      weight[i] = vertices[i].cap >= 0 || d2 >= radius2 ? Outside : std::pow(1.0 - std::sqrt(d2) / p.radius, p.exponent);
+    }
+  });
+  AneurysmBand band;
+  band.peak = std::pow(1.0 - nearestWall / p.radius, p.exponent);
+  for (size_t i = 0; i < weight.size(); ++i)
+  {
+    if (weight[i] != Outside)
+    {
+      band.vertices.push_back(static_cast<std::uint32_t>(i));
+      band.weights.push_back(weight[i]);
+    }
+  }
+  return band;
+}
+
+HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardNormals, const AneurysmBand& band,
+  const AneurysmParameters& p, HugeVector<Vec3> storage)
+{
+  validate(p);
+  HugeVector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size());
+  parallelFor(points.size(), [&](size_t begin, size_t end) {
+    std::copy(&mesh.points[0] + begin, &mesh.points[0] + end, &points[0] + begin);
+  });
+  parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k)
+    {
+      const std::uint32_t i = band.vertices[k];
+      points[i] += (p.height * band.weights[k] / band.peak) * outwardNormals[i];
     }
   });
   return points;

@@ -128,6 +128,25 @@ double nearestWallDistance(
 HugeVector<Vec3> applyAneurysm(const SurfaceBinding& binding, const SurfaceMesh& mesh,
   ArrayView<Vec3> outwardNormals, const AneurysmParameters& p, double nearestWall, HugeVector<Vec3> storage = {});
 
+/**
+ * @brief The wall vertices an aneurysm of one centre, radius and exponent moves (in increasing
+ * order), each with its falloff weight, and the weight of the wall vertex nearest the centre.
+ */
+struct AneurysmBand
+{
+  HugeVector<std::uint32_t> vertices;
+  HugeVector<double> weights;
+  double peak = 1.0;
+};
+
+/** The band of p's centre, radius and exponent (its height aside); `nearestWall` as for applyAneurysm(). */
+AneurysmBand aneurysmBand(
+  const SurfaceBinding& binding, const SurfaceMesh& mesh, const AneurysmParameters& p, double nearestWall);
+
+/** applyAneurysm() from a band of p's centre, radius and exponent: a new height moves its vertices again. */
+HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardNormals, const AneurysmBand& band,
+  const AneurysmParameters& p, HugeVector<Vec3> storage = {});
+
 /** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
 HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());

@@ -11,10 +11,11 @@ surface = vt.fetch(vessel, 0)
 before = np.asarray(surface.Points)
 tris = vt.triangles(surface)
 # One filter through every setting: what it keeps between updates (the wall's normals, its
-# distance from the centre) must follow the parameters.
+# distance from the centre, the band of vertices it moves) must follow the parameters.
 aneurysm = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0.2, -0.1, 10.0])
 for height, radius, exponent, centre in ((0.5, 3.0, 2.0, (0, 0, 10.0)), (2.0, 4.0, 1.5, (0, 0, 10.0)),
-                                         (1.0, 2.5, 3.0, (0, 0, 10.0)), (1.0, 2.5, 3.0, (0, 0, 7.3))):
+                                         (1.0, 2.5, 3.0, (0, 0, 10.0)), (1.0, 2.5, 3.0, (0, 0, 7.3)),
+                                         (1.5, 2.5, 3.0, (0, 0, 7.3)), (1.5, 2.5, 2.0, (0, 0, 7.3))):
     label = "H=%g R=%g lambda=%g at z=%g" % (height, radius, exponent, centre[2])
     centre = np.array(centre)
     aneurysm.Center = [0.2, -0.1, centre[2]]
@@ -41,6 +42,14 @@ for height, radius, exponent, centre in ((0.5, 3.0, 2.0, (0, 0, 10.0)), (2.0, 4.
     k = np.argmin(np.abs(z - centre[2]))
     measured = vt.section_area(out, (0, 0, z[k]), (0, 0, 1)) / vt.section_area(surface, (0, 0, z[k]), (0, 0, 1))
     vt.check_close(area[k] / area[0], measured, 0.03 * measured, "%s: centerline section area follows the wall" % label)
+
+# A Radius the wall is out of reach of is refused; the one before it then works again.
+aneurysm.Radius = 0.5
+aneurysm.UpdatePipeline()
+vt.check(aneurysm.GetDataInformation().GetNumberOfPoints() == 0, "a Radius that reaches no wall vertex is refused")
+aneurysm.Radius = 2.5
+moved = np.linalg.norm(np.asarray(vt.fetch(aneurysm, 0).Points) - before, axis=1)
+vt.check_close(moved.max(), 1.5, 1e-9, "Radius restored after a refusal: maximum displacement = Height")
 
 # Saccular: no snapping, centre on the wall: one side bulges, the opposite side stays.
 sac = Aneurysm(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[1.0, 0.0, 10.0],
