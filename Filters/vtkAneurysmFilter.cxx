@@ -84,4 +84,5 @@ void vtkAneurysmFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exponent: " << this->Exponent << "\n";
   os << indent << "Height: " << this->Height << "\n";
   os << indent << "Wall normals: " << (this->Wall ? "computed" : "not yet") << "\n";
+  os << indent << "Band kept: " << (this->Wall ? this->Wall->Band.vertices.size() : 0) << " wall vertices\n";
 }

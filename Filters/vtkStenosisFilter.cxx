@@ -61,4 +61,13 @@ void vtkStenosisFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AreaReduction: " << this->AreaReduction << "\n";
   os << indent << "Width: " << this->Width << "\n";
   os << indent << "Profile: " << (this->Profile == GAUSSIAN ? "Gaussian" : "Cosine") << "\n";
+  os << indent << "Band kept: ";
+  if (this->Reach)
+  {
+    os << this->Reach->Band.vertices.size() << " wall vertices\n";
+  }
+  else
+  {
+    os << "none yet\n";
+  }
 }
