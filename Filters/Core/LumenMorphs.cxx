@@ -111,6 +111,17 @@ double stenosisProfile(double u, const StenosisParameters& p)
   return x < 2.0 ? 0.5 * (1.0 + std::cos(Pi * x / 2.0)) : 0.0;
 }
 
+/** The rest points, in `storage`'s memory (an earlier result's, already resident). */
+HugeVector<Vec3> restPoints(const SurfaceMesh& mesh, HugeVector<Vec3> storage)
+{
+  HugeVector<Vec3> points = std::move(storage);
+  points.resize(mesh.points.size());
+  parallelFor(points.size(), [&](size_t begin, size_t end) {
+    std::copy(&mesh.points[0] + begin, &mesh.points[0] + end, &points[0] + begin);
+  });
+  return points;
+}
+
 /** The scale factor where the profile is g. */
 double stenosisScaleFor(double g, const StenosisParameters& p)
 {
@@ -167,11 +178,7 @@ HugeVector<Vec3> applyStenosis(
   const SurfaceMesh& mesh, const StenosisBand& band, const StenosisParameters& p, HugeVector<Vec3> storage)
 {
   validate(p);
-  HugeVector<Vec3> points = std::move(storage);
-  points.resize(mesh.points.size());
-  parallelFor(points.size(), [&](size_t begin, size_t end) {
-    std::copy(&mesh.points[0] + begin, &mesh.points[0] + end, &points[0] + begin);
-  });
+  HugeVector<Vec3> points = restPoints(mesh, std::move(storage));
   parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k)
     {
@@ -342,11 +349,7 @@ HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardN
   const AneurysmParameters& p, HugeVector<Vec3> storage)
 {
   validate(p);
-  HugeVector<Vec3> points = std::move(storage);
-  points.resize(mesh.points.size());
-  parallelFor(points.size(), [&](size_t begin, size_t end) {
-    std::copy(&mesh.points[0] + begin, &mesh.points[0] + end, &points[0] + begin);
-  });
+  HugeVector<Vec3> points = restPoints(mesh, std::move(storage));
   parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k)
     {
