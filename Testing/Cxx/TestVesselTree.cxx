@@ -177,8 +177,8 @@ TEST(SegmentSearch, AllPointsAtOnceGiveEachPointsAnswer)
 
 TEST(SegmentSearch, RunsAreBoundedByTheirSegmentsNotTheirChords)
 {
-  // A V of two segments following on from one another (its chord along x, through the origin,
-  // the V itself 0.71 from it) and a straight segment 0.5 below: points near the origin are
+  // A V of two segments following on from one another (its chord along x through the origin, the
+  // V itself 0.71 from the origin) and a straight segment 0.5 below: points near the origin are
   // nearest the straight one, alone and all at once, though the V's chord passes through them.
   const std::vector<RadiusSegment> segments = { { Vec3(-1, 0, 0), Vec3(0, 1, 0) }, { Vec3(0, 1, 0), Vec3(1, 0, 0) },
     { Vec3(-1, -0.5, 0), Vec3(1, -0.5, 0) } };
