@@ -1026,21 +1026,21 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
 /**
  * The section walked from the triangles of an earlier cut that the plane still cuts: each piece
  * of the cut through them (in the earlier cut's order), both ways until it closes or `accept`
- * refuses; a piece that closes from the first of them is the section (as a loop at rest was).
- * False when the plane cuts none. `walked` receives the triangles cut, in order, and `others`
- * the earlier ones that were not; `positions` is scratch.
+ * refuses; a piece that closes from the first of them is the section (as a loop at rest was:
+ * `closed` tells, and `walked` is that loop). False when the plane cuts none. `walked` receives
+ * the triangles cut, in order, and `others` the earlier ones that were not; `positions` is scratch.
  */
 template <class Accept>
 bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   const std::vector<CutTriangle>& earlier, const Plane& plane, Accept&& accept, PlaneSection& section,
-  std::vector<CutTriangle>& walked, std::vector<CutTriangle>& others, LoopPositions& positions)
+  std::vector<CutTriangle>& walked, std::vector<CutTriangle>& others, LoopPositions& positions, bool& closed)
 {
   section = PlaneSection();
   walked.clear();
   others.clear();
   positions.fill(earlier);
   std::vector<char> done(earlier.size(), 0); // on a piece walked already
-  bool closed = false;                       // the first piece is a loop: the section
+  closed = false;
   double d[3];
   for (size_t i = 0; i < earlier.size(); ++i)
   {
@@ -1068,6 +1068,25 @@ bool walkFromEarlier(const SectionIndex& index, ArrayView<Vec3> points, ArrayVie
     }
   }
   return !walked.empty();
+}
+
+/**
+ * The section of a closed loop of cut triangles summed in one order whatever way it was found
+ * (followed from any earlier loop, walked from any seed, either way round), so the same bits: the
+ * loop is turned to start at its lowest triangle id and go on toward the lower of that one's
+ * neighbours.
+ */
+PlaneSection loopSection(ArrayView<Vec3> points, std::vector<CutTriangle>& loop, const Plane& plane)
+{
+  const auto byTriangle = [](const CutTriangle& a, const CutTriangle& b) { return a.triangle < b.triangle; };
+  std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end(), byTriangle), loop.end());
+  if (loop.size() > 2 && loop.back().triangle < loop[1].triangle)
+  {
+    std::reverse(loop.begin() + 1, loop.end());
+  }
+  PlaneSection section;
+  sameCut(points, loop, plane, section);
+  return section;
 }
 
 /**
@@ -1349,7 +1368,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
   std::vector<double> oldArea(Where.size(), 0.0), newArea(Where.size(), 0.0);
   std::vector<double> oldNearest(Where.size(), Infinity), newNearest(Where.size(), Infinity);
   const size_t budget = 4 * Mesh.triangles.size();
-  Unmoved = 0, Followed = 0, Detours = 0, Walked = 0, Spanning = 0, Repeated = 0;
+  Unmoved = 0, Followed = 0, FollowedLast = 0, Detours = 0, Walked = 0, Spanning = 0, Repeated = 0;
   // The places near moved wall, listed first so that the threads share them (they lie together).
   std::vector<size_t> near;
   for (size_t k = 0; k < Where.size(); ++k)
@@ -1363,7 +1382,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
     }
   }
   parallelFor(near.size(), [&](size_t first, size_t last) {
-    std::vector<CutTriangle> walked;
+    std::vector<CutTriangle> walked, previous;
     std::vector<int> spanning;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexTable;
     std::vector<double> distances;
@@ -1417,9 +1436,17 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
                                        double d[3];
                                        return plane.sides(after, c.vertices, d) == c.sides;
                                      }) && sameCut(after, summed, plane, now);
+      // A loop round the place, once found, is followed from the last one (a small change of a
+      // morph moves it little) and summed in its own order (the same bits however it was found).
+      bool loop = false, closed = false;
+      auto followLast = [&] {
+        previous.swap(summed);
+        return followLoop(Index, after, Mesh.triangles, previous, plane, inSpan, now, detours, positions, summed, others);
+      };
       if (repeated)
       {
         ++Repeated;
+        loop = place.lastLoop;
         if (!shared)
         {
           rememberRepeat(place, vertexTable);
@@ -1430,15 +1457,23 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
         ++Followed;
         summed.clear(); // (the rest cut again: as quick to check)
       }
+      else if (place.lastLoop && followLast())
+      {
+        ++FollowedLast;
+        Detours += detours;
+        loop = true;
+      }
       else if (place.loop && followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions, summed, others))
       {
         ++Followed;
         Detours += detours;
+        loop = true;
       }
-      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, walked, others, positions))
+      else if (whole && walkFromEarlier(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, walked, others, positions, closed))
       {
         ++Walked;
-        if (place.loop)
+        loop = closed && place.loop;
+        if (place.loop && !closed)
         {
           // The failed follow's triangles decided too that the section is walked.
           others.insert(others.end(), summed.begin(), summed.end());
@@ -1448,7 +1483,8 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       else if (whole && place.loop && walkedSection(Tree, Index, after, Mesh.triangles, loc.branch, loc.s, plane, now, walked))
       {
         ++Walked;
-        summed.clear();
+        loop = true;
+        summed.swap(walked);
       }
       else
       {
@@ -1476,6 +1512,12 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
           }
         }
       }
+      if (loop && !repeated)
+      {
+        others.clear(); // (the next follow starts from this loop: nothing else decides it)
+        now = loopSection(after, summed, plane);
+      }
+      place.lastLoop = loop;
       if (!repeated && shared)
       {
         // The last follow or walk is another now (or none): kept by its vertices again once repeated.

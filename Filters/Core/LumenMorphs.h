@@ -361,11 +361,16 @@ struct SectionPlace
   bool loop = false;            // the rest section is a loop walked round, `cut` in its order
   std::vector<CutTriangle> cut; // (kept by a SectionMonitor within its budget)
   /**
-   * The last moved section followed or walked from `cut`: the triangles it summed, in order, and
-   * the others of `cut`, each with its sides then. Those sides alone decided the follow or walk, so
+   * The last moved section followed or walked: the triangles it summed, in order, and the others
+   * of the loop or cut it came from, each with its sides then. Those sides alone decided it, so
    * while all keep them the moved section is the sum over `lastSummed` again.
    */
   std::vector<CutTriangle> lastSummed, lastOthers;
+  /**
+   * `lastSummed` is one closed loop round the place, in its order (there are no `lastOthers`): the
+   * next moved section is followed from it, and is the same while its triangles keep their sides.
+   */
+  bool lastLoop = false;
   /**
    * Once a section was repeated from them: `lastSummed` then `lastOthers` by their vertices, and
    * each vertex's side then (1 above the plane, as CutTriangle::sides), for the next repeats.
@@ -400,24 +405,29 @@ public:
    * leaves the branch or the span. Where the wall moved off all of them, a loop is walked as at
    * rest; failing that (split surfaces, junctions: no loop at rest either) it is cut from every
    * triangle spanning the place (kept by their vertices: each vertex's distance is found once).
-   * A place whose last follow or walk from its rest cut met triangles that all kept their sides
-   * since takes that follow's or walk's triangles again (successive small changes of a morph
-   * mostly do), to the bit the same section; from its second repeat on it checks them by their
-   * vertices, each once (those places keep their last section's triangles twice over).
+   * A place whose last follow or walk met triangles that all kept their sides since takes that
+   * follow's or walk's triangles again (successive small changes of a morph mostly do), to the
+   * bit the same section; from its second repeat on it checks them by their vertices, each once
+   * (those places keep their last section's triangles twice over). Where the last moved section
+   * was a loop round a place whose rest section was one, the loop is followed from that one
+   * first (a morph changed a little moves it little, however far it is from rest). A loop's
+   * section is summed in an order of its own, so that it is the same to the bit however it was
+   * found: a monitor's changes are a new monitor's on the same surface.
    */
   std::vector<SectionChange> changes(ArrayView<Vec3> after, ArrayView<char> moved, const Pieces& pieces = Pieces());
 
   /** @brief How the last `changes` found the moved sections it measured. */
   struct Counts
   {
-    size_t unmoved = 0;  // no vertex of the rest cut moved: the rest section
-    size_t followed = 0; // the rest cut's triangles again (a loop followed round; another cut unchanged)
-    size_t detours = 0;  // those walks off the rest cut and back, in all
-    size_t walked = 0;   // walked from the rest cut's triangles still cut
-    size_t spanning = 0; // from every triangle spanning the place
-    size_t repeated = 0; // the last follow's or walk's triangles again
+    size_t unmoved = 0;      // no vertex of the rest cut moved: the rest section
+    size_t followed = 0;     // the rest cut's triangles again (a loop followed round; another cut unchanged)
+    size_t followedLast = 0; // the last moved loop followed round
+    size_t detours = 0;      // the walks off the loop followed and back, in all
+    size_t walked = 0;       // walked from the rest cut's triangles still cut
+    size_t spanning = 0;     // from every triangle spanning the place
+    size_t repeated = 0;     // the last follow's or walk's triangles again
   };
-  Counts lastCounts() const { return { Unmoved, Followed, Detours, Walked, Spanning, Repeated }; }
+  Counts lastCounts() const { return { Unmoved, Followed, FollowedLast, Detours, Walked, Spanning, Repeated }; }
 
 private:
   const VesselTree& Tree;
@@ -430,7 +440,7 @@ private:
   std::vector<char> Measured;
   std::vector<size_t> First; // the first place at the same tree location (itself, mostly): measured for both
   std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
-  std::atomic<size_t> Unmoved{ 0 }, Followed{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 }, Repeated{ 0 };
+  std::atomic<size_t> Unmoved{ 0 }, Followed{ 0 }, FollowedLast{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 }, Repeated{ 0 };
 };
 }
 

@@ -452,11 +452,11 @@ TEST(Sections, WalkedCutsGiveTheSpanningTrianglesSections)
 
 TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
 {
-  // A monitor takes the triangles of its last follow or walk from the rest cut again where they
-  // all kept their sides of the plane since. Along a bent tube, the wall shifted along the vessel
-  // all round and waving (vertices cross the planes: follows with detours, and walks), by
-  // successive small and large amounts: each change is, to the bit, what a new monitor measures
-  // on that surface.
+  // A monitor takes the triangles of its last follow or walk again where they all kept their
+  // sides of the plane since, and follows its last moved loop round where not. Along a bent tube,
+  // the wall shifted along the vessel all round and waving (vertices cross the planes: follows
+  // with detours, and walks), by successive small and large amounts: each change is, to the bit,
+  // what a new monitor measures on that surface (which follows or walks from the rest cut).
   auto t = tube(VesselShape::Curved);
   std::vector<TreeLocation> where;
   for (double s = 0.5; s < 20.0; s += 0.25)
@@ -469,7 +469,7 @@ TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
     return shifted;
   };
   SectionMonitor monitor(t.tree, t.binding, t.mesh, where);
-  size_t walkedOrDetoured = 0;
+  size_t walkedOrDetoured = 0, followedLast = 0;
   for (const bool waving : { false, true })
   {
     for (const double amount : { 1.0 / 3.0, 1.0 / 3.0 + 1e-6, 1.0 / 3.0 + 2e-6, 0.6 })
@@ -484,7 +484,8 @@ TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
         EXPECT_EQ(changes[k].areaScale, measured[k].areaScale) << "s = " << where[k].s << ", " << amount;
         EXPECT_EQ(changes[k].radiusScale, measured[k].radiusScale) << "s = " << where[k].s << ", " << amount;
       }
-      EXPECT_EQ(counts.followed + counts.walked + counts.spanning + counts.repeated, where.size());
+      EXPECT_EQ(counts.followed + counts.followedLast + counts.walked + counts.spanning + counts.repeated, where.size());
+      followedLast += counts.followedLast;
       if (amount == 1.0 / 3.0)
       {
         // After a different shape: measured again.
@@ -501,6 +502,7 @@ TEST(Sections, RepeatedSectionsAreThoseMeasuredAfresh)
     }
   }
   EXPECT_GT(walkedOrDetoured, where.size() / 2);
+  EXPECT_GT(followedLast, where.size()); // (128: from the last shift, not the rest cut)
 }
 
 TEST(Sections, SuccessiveMorphsMeasureAsAfresh)
