@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <queue>
 
 namespace
@@ -61,36 +62,36 @@ vtkDataArray* cellNormalsArray(vtkPolyData* surface)
   return normals && normals->GetNumberOfComponents() == 3 ? normals : nullptr;
 }
 
+vtkDataArray* pointNormalsArray(vtkPolyData* surface)
+{
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  if (!normals)
+  {
+    normals = surface->GetPointData()->GetArray("Normals");
+  }
+  return normals && normals->GetNumberOfComponents() == 3 ? normals : nullptr;
+}
+
 /**
  * Replaces point and cell normal arrays, when the input has them, by ones of the new shape:
  * those of the rest shape (`model`'s) but around the triangles `moved`. Cells that are the
- * triangles take the moved ones' normals from turnedTriangles (`model`'s TriangleNormals); the
- * point normals of a whole surface are found again around them (the rest ones the first time).
+ * triangles take the moved ones' normals from the turned-triangle check (`model`'s
+ * TriangleNormals); the point normals of a whole surface come from that check too
+ * (`movedNormals`), those of a piece are found afresh.
  */
 void recomputeNormals(vtkPolyData* output, vtkVesselMorphModel& model, vesselmorph::ArrayView<Eigen::Vector3d> points,
-  vesselmorph::ArrayView<char> moved)
+  vesselmorph::ArrayView<char> moved, const vesselmorph::MovedVertexNormals* movedNormals)
 {
   const vesselmorph::SurfaceMesh& mesh = model.Mesh;
-  const vesselmorph::Pieces& pieces = *model.Pieces;
-  vtkDataArray* pointNormals = output->GetPointData()->GetNormals();
-  if (!pointNormals)
-  {
-    pointNormals = output->GetPointData()->GetArray("Normals");
-  }
-  if (pointNormals && pointNormals->GetNumberOfComponents() == 3)
+  if (vtkDataArray* pointNormals = pointNormalsArray(output))
   {
     const bool active = pointNormals == output->GetPointData()->GetNormals();
-    if (!pieces.split() && model.RestVertexNormals.empty())
-    {
-      model.RestVertexNormals = vesselmorph::vertexNormals(mesh.points, mesh.triangles);
-    }
     auto arrayOf = [&](const auto& normals) {
       return vectorArrayLike(
         pointNormals, static_cast<vtkIdType>(normals.size()), [&](vtkIdType i) { return Eigen::Vector3d(normals[i]); });
     };
-    auto array = pieces.split()
-      ? arrayOf(vesselmorph::vertexNormals(points, mesh.triangles, 0, pieces))
-      : arrayOf(vesselmorph::MovedVertexNormals(points, mesh.triangles, moved, model.RestVertexNormals));
+    auto array = movedNormals ? arrayOf(*movedNormals)
+                              : arrayOf(vesselmorph::vertexNormals(points, mesh.triangles, 0, *model.Pieces));
     output->GetPointData()->AddArray(array); // same name: replaces the input's array
     if (active)
     {
@@ -466,8 +467,22 @@ int vtkVesselMorphFilter::RequestData(
     }
     const auto movedPoints = vesselmorph::movedVertices(model.Mesh, points);
     const auto moved = vesselmorph::movedTriangles(model.Mesh.triangles, movedPoints);
-    const int folded = vesselmorph::turnedTriangles(model.Mesh.triangles, points, moved, model.RestTriangleNormals,
-      withCellNormals ? &this->Model->TriangleNormals : nullptr);
+    auto* triangleNormals = withCellNormals ? &this->Model->TriangleNormals : nullptr;
+    // A whole surface's point normals are summed again around the moved triangles in the pass
+    // that looks for turned ones.
+    std::optional<vesselmorph::MovedVertexNormals> movedNormals;
+    if (pointNormalsArray(surface) && !model.Pieces->split())
+    {
+      if (model.RestVertexNormals.empty())
+      {
+        this->Model->RestVertexNormals = vesselmorph::vertexNormals(model.Mesh.points, model.Mesh.triangles);
+      }
+      movedNormals.emplace(
+        points, model.Mesh.triangles, moved, model.RestVertexNormals, model.RestTriangleNormals, triangleNormals);
+    }
+    const int folded = movedNormals
+      ? movedNormals->turned()
+      : vesselmorph::turnedTriangles(model.Mesh.triangles, points, moved, model.RestTriangleNormals, triangleNormals);
     if (folded > 0)
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "
@@ -501,7 +516,7 @@ int vtkVesselMorphFilter::RequestData(
       vesselmorph::copyVectors(points, morphed->GetData());
       output->SetPoints(morphed);
     }
-    recomputeNormals(output, *this->Model, points, moved);
+    recomputeNormals(output, *this->Model, points, moved, movedNormals ? &*movedNormals : nullptr);
 
     centerlinesOutput->ShallowCopy(tree);
     const auto& where = model.Tree.inputLocations();

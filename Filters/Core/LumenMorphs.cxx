@@ -360,15 +360,26 @@ HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardN
   return points;
 }
 
-MovedVertexNormals::MovedVertexNormals(
-  ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals)
+namespace
+{
+/** n / |n|, zero for zero (one division where Eigen's normalized() takes three). */
+Vec3 unit(const Vec3& n)
+{
+  const double length2 = n.squaredNorm();
+  return length2 > 0.0 ? Vec3(n * (1.0 / std::sqrt(length2))) : Vec3::Zero();
+}
+}
+
+MovedVertexNormals::MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved,
+  ArrayView<Vec3> restNormals, ArrayView<Vec3> restTriangleNormals, HugeVector<Vec3>* triangleNormals)
   : Rest(restNormals)
   , Again(after.size(), 0)
   , Sums(after.size())
 {
   // The vertices of moved triangles sum their triangles' normals again, in the same order; the
   // others keep their rest normals, and are not touched here (two passes over all the points
-  // fewer: the caller reads each normal once, into its output).
+  // fewer: the caller reads each normal once, into its output). Their sums start from zero in
+  // one pass along the points (set at each triangle's vertices, they would be as many misses).
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     if (moved[t])
@@ -376,12 +387,23 @@ MovedVertexNormals::MovedVertexNormals(
       for (auto id : triangles[t])
       {
         Again[id] = 1;
-        Sums[id] = Vec3::Zero();
       }
     }
   }
-  for (const auto& tri : triangles)
+  for (size_t i = 0; i < Sums.size(); ++i)
   {
+    if (Again[i])
+    {
+      Sums[i] = Vec3::Zero();
+    }
+  }
+  if (triangleNormals)
+  {
+    triangleNormals->resize(triangles.size()); // (the moved ones are written below)
+  }
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    const auto& tri = triangles[t];
     if (Again[tri[0]] | Again[tri[1]] | Again[tri[2]])
     {
       const Vec3 n = (after[tri[1]] - after[tri[0]]).cross(after[tri[2]] - after[tri[0]]);
@@ -390,6 +412,14 @@ MovedVertexNormals::MovedVertexNormals(
         if (Again[id])
         {
           Sums[id] += n;
+        }
+      }
+      if (moved[t])
+      {
+        Turned += !(n.dot(restTriangleNormals[t]) > 0.0);
+        if (triangleNormals)
+        {
+          (*triangleNormals)[t] = unit(n);
         }
       }
     }
@@ -419,16 +449,6 @@ HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> m
     }
   });
   return moved;
-}
-
-namespace
-{
-/** n / |n|, zero for zero (one division where Eigen's normalized() takes three). */
-Vec3 unit(const Vec3& n)
-{
-  const double length2 = n.squaredNorm();
-  return length2 > 0.0 ? Vec3(n * (1.0 / std::sqrt(length2))) : Vec3::Zero();
-}
 }
 
 HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)

@@ -154,13 +154,18 @@ HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> trian
 /**
  * @brief vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`,
  * those of its rest shape (held by reference): summed again only at the vertices of the
- * triangles `moved` (from movedTriangles) and made unit when read, to the bit the same.
+ * triangles `moved` (from movedTriangles) and made unit when read, to the bit the same. The same
+ * pass over the triangles does what turnedTriangles() does (its `restNormals` here
+ * `restTriangleNormals`; `triangleNormals` as its `normals`): their cross products are at hand.
  */
 class MovedVertexNormals
 {
 public:
-  MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved, ArrayView<Vec3> restNormals);
+  MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved,
+    ArrayView<Vec3> restNormals, ArrayView<Vec3> restTriangleNormals, HugeVector<Vec3>* triangleNormals = nullptr);
   size_t size() const { return Again.size(); }
+  /** How many moved triangles turned over, as turnedTriangles() counts them. */
+  int turned() const { return Turned; }
   Vec3 operator[](size_t i) const
   {
     if (!Again[i])
@@ -175,6 +180,7 @@ private:
   ArrayView<Vec3> Rest;
   HugeVector<char> Again; // the vertices of moved triangles
   HugeVector<Vec3> Sums;  // theirs (only theirs are written)
+  int Turned = 0;
 };
 
 /** Per vertex, 1 when it is at a new place in `after`, else 0. */

@@ -262,6 +262,17 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
   }
   EXPECT_EQ(counted, turned);
   EXPECT_EQ(turnedTriangles(t.mesh.triangles, after, moved, rest), turned); // counted the same without the normals
+  // And in the pass that sums the vertex normals again, with the same triangle normals to the bit.
+  HugeVector<Vec3> summedWith;
+  const auto restVertexNormals = vertexNormals(t.mesh.points, t.mesh.triangles);
+  EXPECT_EQ(MovedVertexNormals(after, t.mesh.triangles, moved, restVertexNormals, rest, &summedWith).turned(), turned);
+  for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
+  {
+    if (moved[k])
+    {
+      ASSERT_EQ(summedWith[k], normals[k]) << k;
+    }
+  }
   EXPECT_GT(turned, 20);
   EXPECT_LT(turned, std::count(moved.begin(), moved.end(), 1) / 2);
 }
@@ -279,7 +290,8 @@ TEST(VertexNormals, FoundAgainAroundMovedTrianglesOnly)
   const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
   const auto rest = vertexNormals(t.mesh.points, t.mesh.triangles);
   const auto afresh = vertexNormals(after, t.mesh.triangles);
-  const MovedVertexNormals updated(after, t.mesh.triangles, moved, rest);
+  const MovedVertexNormals updated(after, t.mesh.triangles, moved, rest, triangleNormals(t.mesh.points, t.mesh.triangles));
+  EXPECT_EQ(updated.turned(), 0);
   ASSERT_EQ(updated.size(), afresh.size());
   int turned = 0;
   for (size_t i = 0; i < afresh.size(); ++i)
