@@ -111,13 +111,29 @@ double stenosisProfile(double u, const StenosisParameters& p)
   return x < 2.0 ? 0.5 * (1.0 + std::cos(Pi * x / 2.0)) : 0.0;
 }
 
-/** The rest points, in `storage`'s memory (an earlier result's, already resident). */
-HugeVector<Vec3> restPoints(const SurfaceMesh& mesh, HugeVector<Vec3> storage)
+/**
+ * The rest points but band vertex k (`band` ascending) at moved(k), in `storage`'s memory (an
+ * earlier result's, already resident): one pass, each point written once.
+ */
+template <class Moved>
+HugeVector<Vec3> restPointsMoving(
+  const SurfaceMesh& mesh, const HugeVector<std::uint32_t>& band, Moved&& moved, HugeVector<Vec3> storage)
 {
   HugeVector<Vec3> points = std::move(storage);
   points.resize(mesh.points.size());
   parallelFor(points.size(), [&](size_t begin, size_t end) {
-    std::copy(&mesh.points[0] + begin, &mesh.points[0] + end, &points[0] + begin);
+    size_t k = std::lower_bound(band.begin(), band.end(), begin) - band.begin();
+    for (size_t i = begin; i < end; ++i)
+    {
+      if (k < band.size() && band[k] == i)
+      {
+        points[i] = moved(k++);
+      }
+      else
+      {
+        points[i] = mesh.points[i];
+      }
+    }
   });
   return points;
 }
@@ -178,19 +194,16 @@ HugeVector<Vec3> applyStenosis(
   const SurfaceMesh& mesh, const StenosisBand& band, const StenosisParameters& p, HugeVector<Vec3> storage)
 {
   validate(p);
-  HugeVector<Vec3> points = restPoints(mesh, std::move(storage));
-  parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
-    for (size_t k = begin; k < end; ++k)
-    {
-      const double f = stenosisScaleFor(band.profile[k], p);
-      if (f != 1.0)
-      {
-        const Vec3& projection = band.projections[k];
-        points[band.vertices[k]] = projection + f * (mesh.points[band.vertices[k]] - projection);
-      }
-    }
-  });
-  return points;
+  const StenosisParameters at = p; // (a copy the writes to the points cannot alias: its square root is taken once)
+  return restPointsMoving(
+    mesh, band.vertices,
+    [&](size_t k) {
+      const double f = stenosisScaleFor(band.profile[k], at);
+      const Vec3& rest = mesh.points[band.vertices[k]];
+      const Vec3& projection = band.projections[k];
+      return f != 1.0 ? Vec3(projection + f * (rest - projection)) : rest;
+    },
+    std::move(storage));
 }
 
 void validate(const AneurysmParameters& p)
@@ -349,15 +362,13 @@ HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardN
   const AneurysmParameters& p, HugeVector<Vec3> storage)
 {
   validate(p);
-  HugeVector<Vec3> points = restPoints(mesh, std::move(storage));
-  parallelFor(band.vertices.size(), [&](size_t begin, size_t end) {
-    for (size_t k = begin; k < end; ++k)
-    {
+  return restPointsMoving(
+    mesh, band.vertices,
+    [&](size_t k) {
       const std::uint32_t i = band.vertices[k];
-      points[i] += (p.height * band.weights[k] / band.peak) * outwardNormals[i];
-    }
-  });
-  return points;
+      return Vec3(mesh.points[i] + (p.height * band.weights[k] / band.peak) * outwardNormals[i]);
+    },
+    std::move(storage));
 }
 
 namespace
