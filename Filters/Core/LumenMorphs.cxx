@@ -264,8 +264,7 @@ HugeVector<Vec3> vertexNormals(
   }
   for (auto& n : normals)
   {
-    const double len = n.norm();
-    n = len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+    n = unit(n);
   }
   return normals;
 }
@@ -369,16 +368,6 @@ HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardN
       return Vec3(mesh.points[i] + (p.height * band.weights[k] / band.peak) * outwardNormals[i]);
     },
     std::move(storage));
-}
-
-namespace
-{
-/** n / |n|, zero for zero (one division where Eigen's normalized() takes three). */
-Vec3 unit(const Vec3& n)
-{
-  const double length2 = n.squaredNorm();
-  return length2 > 0.0 ? Vec3(n * (1.0 / std::sqrt(length2))) : Vec3::Zero();
-}
 }
 
 MovedVertexNormals::MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved,

@@ -147,7 +147,14 @@ AneurysmBand aneurysmBand(
 HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardNormals, const AneurysmBand& band,
   const AneurysmParameters& p, HugeVector<Vec3> storage = {});
 
-/** Area-weighted vertex normals, then `smoothing` rounds of averaging over each 1-ring. */
+/** n / |n|, zero for zero (one division where Eigen's normalized() and n / n.norm() take three). */
+inline Vec3 unit(const Vec3& n)
+{
+  const double length2 = n.squaredNorm();
+  return length2 > 0.0 ? Vec3(n * (1.0 / std::sqrt(length2))) : Vec3::Zero();
+}
+
+/** Area-weighted vertex normals (unit()), then `smoothing` rounds of averaging over each 1-ring. */
 HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
 
@@ -168,12 +175,7 @@ public:
   int turned() const { return Turned; }
   Vec3 operator[](size_t i) const
   {
-    if (!Again[i])
-    {
-      return Rest[i];
-    }
-    const double length = Sums[i].norm();
-    return length > 0.0 ? Vec3(Sums[i] / length) : Vec3::Zero();
+    return Again[i] ? unit(Sums[i]) : Rest[i];
   }
 
 private:
