@@ -565,43 +565,30 @@ enum class Measure
   WithClosure
 };
 
-/**
- * Adds the cut of triangle `tri` (its vertices at signed distances d from the plane) to a
- * section; `crossed` receives the two edges the plane crosses (k: from tri[k] to tri[k + 1]).
- * False when the plane misses the triangle.
- */
-template <Measure What, class Vertices>
-bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, const double d[3], const Plane& plane,
-  int crossed[2])
+/** Where the plane crosses the edge from a to b, their signed distances da and db from it. */
+inline Vec3 edgeCrossing(const Vec3& a, const Vec3& b, double da, double db)
 {
-  // The segment runs like the section loop of an outward-facing surface: from the crossing of
-  // the edge that goes down through the plane to that of the edge that comes up, which for a
-  // triangle wound about its normal n is the direction of (plane normal) x n.
-  Vec3 crossing[2];
-  int found = 0;
-  for (int k = 0; k < 3 && found < 2; ++k)
-  {
-    const double a = d[k], b = d[(k + 1) % 3];
-    if ((a >= 0.0) != (b >= 0.0))
-    {
-      const double w = a / (a - b);
-      crossed[found++] = k;
-      crossing[a >= 0.0 ? 0 : 1] = points[tri[k]] + w * (points[tri[(k + 1) % 3]] - points[tri[k]]);
-    }
-  }
-  if (found < 2)
-  {
-    return false;
-  }
+  const double w = da / (da - db);
+  return a + w * (b - a);
+}
+
+/**
+ * Adds a triangle's segment of the section, from the crossing of its edge that goes down
+ * through the plane to that of the edge that comes up: the way the section loop of an
+ * outward-facing surface runs (for a triangle wound about its normal n, (plane normal) x n).
+ */
+template <Measure What>
+void addSegment(PlaneSection& section, const Vec3& down, const Vec3& up, const Plane& plane)
+{
   const Vec3& c = plane.center;
-  const Vec3 c0 = crossing[0] - c, c1 = crossing[1] - c;
+  const Vec3 c0 = down - c, c1 = up - c;
   // c0 x c1 . n in scalars (Eigen's version stored the cross product and read it back in a way
   // the processor could not forward: a sixth of this function's time).
   const Vec3& n = plane.normal;
   const double cx = c0.y() * c1.z() - c0.z() * c1.y(), cy = c0.z() * c1.x() - c0.x() * c1.z(),
                cz = c0.x() * c1.y() - c0.y() * c1.x();
   section.area += 0.5 * ((cx * n.x() + cy * n.y()) + cz * n.z());
-  const Vec3 ab = crossing[1] - crossing[0];
+  const Vec3 ab = up - down;
   const double length2 = ab.squaredNorm();
   if constexpr (What == Measure::WithClosure)
   {
@@ -625,6 +612,49 @@ bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, 
       section.rayCrossings += x0 + (x1 - x0) * y0 / (y0 - y1) > 0.0;
     }
   }
+}
+
+/**
+ * addCut() (area and nearest) of a triangle the plane cuts with the vertices `above` it (bit k
+ * for vertex k, as Plane::sides) known: its edges that go down and come up looked up, not found
+ * by branches, which mispredict. point(k) and distance(k): vertex k and its signed distance.
+ */
+template <class Point, class Distance>
+void addKnownCut(PlaneSection& section, unsigned above, Point&& point, Distance&& distance, const Plane& plane)
+{
+  constexpr int Down[8] = { 0, 0, 1, 1, 2, 0, 2, 0 }, Up[8] = { 0, 2, 0, 2, 1, 1, 0, 0 };
+  auto crossing = [&](int k) {
+    const int next = (k + 1) % 3;
+    return edgeCrossing(point(k), point(next), distance(k), distance(next));
+  };
+  addSegment<Measure::AreaAndNearest>(section, crossing(Down[above]), crossing(Up[above]), plane);
+}
+
+/**
+ * Adds the cut of triangle `tri` (its vertices at signed distances d from the plane) to a
+ * section; `crossed` receives the two edges the plane crosses (k: from tri[k] to tri[k + 1]).
+ * False when the plane misses the triangle.
+ */
+template <Measure What, class Vertices>
+bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, const double d[3], const Plane& plane,
+  int crossed[2])
+{
+  Vec3 crossing[2]; // down, up
+  int found = 0;
+  for (int k = 0; k < 3 && found < 2; ++k)
+  {
+    const double a = d[k], b = d[(k + 1) % 3];
+    if ((a >= 0.0) != (b >= 0.0))
+    {
+      crossed[found++] = k;
+      crossing[a >= 0.0 ? 0 : 1] = edgeCrossing(points[tri[k]], points[tri[(k + 1) % 3]], a, b);
+    }
+  }
+  if (found < 2)
+  {
+    return false;
+  }
+  addSegment<What>(section, crossing[0], crossing[1], plane);
   return true;
 }
 
@@ -769,10 +799,15 @@ bool repeatedSection(ArrayView<Vec3> points, const SectionPlace& place, const Pl
       return false;
     }
   }
+  const auto& shared = place.lastShared;
   section = PlaneSection();
   for (size_t j = 0; j < place.lastSummed.size(); ++j)
   {
-    addSharedCut(section, points, place.lastShared, j, distances, plane);
+    const auto& corners = shared.corners[j];
+    const unsigned above = place.lastSides[corners[0]] | place.lastSides[corners[1]] << 1 | place.lastSides[corners[2]] << 2;
+    addKnownCut(
+      section, above, [&](int k) -> const Vec3& { return points[shared.vertices[corners[k]]]; },
+      [&](int k) { return distances[corners[k]]; }, plane);
   }
   return true;
 }
@@ -803,7 +838,6 @@ bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
   const Plane& plane, PlaneSection& section)
 {
   section = PlaneSection();
-  int crossed[2];
   double d[3];
   for (const auto& cut : earlier)
   {
@@ -811,7 +845,8 @@ bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
     {
       return false;
     }
-    addCut<Measure::AreaAndNearest>(section, points, cut.vertices, d, plane, crossed);
+    addKnownCut(
+      section, cut.sides, [&](int k) -> const Vec3& { return points[cut.vertices[k]]; }, [&](int k) { return d[k]; }, plane);
   }
   return !earlier.empty();
 }
