@@ -1004,7 +1004,10 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
   {
     if (kept[i])
     {
-      addCut<Measure::AreaAndNearest>(section, points, loop[i].vertices, &distances[3 * i], plane, crossed);
+      const double* d = &distances[3 * i];
+      addKnownCut(
+        section, loop[i].sides, [&](int k) -> const Vec3& { return points[loop[i].vertices[k]]; },
+        [&](int k) { return d[k]; }, plane);
       summed.push_back(loop[i]);
       ++done;
       continue;
