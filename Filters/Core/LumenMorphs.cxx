@@ -194,7 +194,8 @@ HugeVector<Vec3> applyStenosis(
   const SurfaceMesh& mesh, const StenosisBand& band, const StenosisParameters& p, HugeVector<Vec3> storage)
 {
   validate(p);
-  const StenosisParameters at = p; // (a copy the writes to the points cannot alias: its square root is taken once)
+  // (A copy the writes to the points cannot alias: the centre's square root is taken once.)
+  const StenosisParameters at = p;
   return restPointsMoving(
     mesh, band.vertices,
     [&](size_t k) {
@@ -804,7 +805,8 @@ bool repeatedSection(ArrayView<Vec3> points, const SectionPlace& place, const Pl
   for (size_t j = 0; j < place.lastSummed.size(); ++j)
   {
     const auto& corners = shared.corners[j];
-    const unsigned above = place.lastSides[corners[0]] | place.lastSides[corners[1]] << 1 | place.lastSides[corners[2]] << 2;
+    const auto& sides = place.lastSides;
+    const unsigned above = sides[corners[0]] | sides[corners[1]] << 1 | sides[corners[2]] << 2;
     addKnownCut(
       section, above, [&](int k) -> const Vec3& { return points[shared.vertices[corners[k]]]; },
       [&](int k) { return distances[corners[k]]; }, plane);
@@ -846,7 +848,8 @@ bool sameCut(ArrayView<Vec3> points, const std::vector<CutTriangle>& earlier,
       return false;
     }
     addKnownCut(
-      section, cut.sides, [&](int k) -> const Vec3& { return points[cut.vertices[k]]; }, [&](int k) { return d[k]; }, plane);
+      section, cut.sides, [&](int k) -> const Vec3& { return points[cut.vertices[k]]; },
+      [&](int k) { return d[k]; }, plane);
   }
   return !earlier.empty();
 }
