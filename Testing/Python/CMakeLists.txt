@@ -8,6 +8,7 @@ set(python_tests
   TestRenderIdealizedVessel
   TestStenosis
   TestAneurysm
+  TestDrivenMorphsRealData
   TestRenderMorphs
   TestTortuosity
   TestClientServer
