@@ -1492,11 +1492,13 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       // (The first repeat of a follow or walk checks its triangles' sides, stopping at the first
       // that crossed; those repeated once are kept by their vertices and checked one by one.)
       const bool shared = !place.lastShared.vertices.empty();
+      // (The summed triangles first: where the cut moved, one of them has crossed.)
       const bool repeated = shared ? repeatedSection(after, place, plane, now, distances)
-                                   : !summed.empty() && std::all_of(others.begin(), others.end(), [&](const CutTriangle& c) {
-                                       double d[3];
-                                       return plane.sides(after, c.vertices, d) == c.sides;
-                                     }) && sameCut(after, summed, plane, now);
+                                   : sameCut(after, summed, plane, now) &&
+          std::all_of(others.begin(), others.end(), [&](const CutTriangle& c) {
+            double d[3];
+            return plane.sides(after, c.vertices, d) == c.sides;
+          });
       // A loop round the place, once found, is followed from the last one (a small change of a
       // morph moves it little) and summed in its own order (the same bits however it was found).
       bool loop = false, closed = false;
