@@ -42,12 +42,16 @@ for surface_file, centerline_file in MODELS:
     tree = vt.fetch(centerlines).VTKObject
     points = vtk_to_numpy(tree.GetPoints().GetData()).astype(float)
     k = len(points) // 3  # a third of the way through the points, where the bench puts the tools
-    radius = float(vtk_to_numpy(tree.GetPointData().GetArray("MaximumInscribedSphereRadius"))[k])
+    data = tree.GetPointData()
+    radii = vtk_to_numpy(data.GetArray("MaximumInscribedSphereRadius"))
+    radius = float(radii[k])
     centre = list(points[k])
+    # (As the filter does: the input's section areas, else pi r^2.)
+    rest_area = vtk_to_numpy(data.GetArray("CenterlineSectionArea")) if data.GetArray("CenterlineSectionArea") \
+        else np.pi * radii ** 2
 
     # Small steps (sections repeated or followed from their last loop), then jumps.
     stenosis = Stenosis(Input=surface, Centerlines=centerlines, Center=centre, Width=2.0 * radius)
-    rest_area = None
     for p in (40.0, 40.1, 40.2, 40.3, 45.0, 45.1, 70.0, 20.0):
         stenosis.AreaReduction = p
         driven = outputs(stenosis)
@@ -56,10 +60,6 @@ for surface_file, centerline_file in MODELS:
         vt.check(same(driven, outputs(fresh_tool)), "%s, Stenosis %g %%: every output array a new filter's" % (name, p))
         Delete(fresh_tool)
         area = driven[(1, "CenterlineSectionArea")]
-        if rest_area is None:
-            rest_area = vtk_to_numpy(tree.GetPointData().GetArray("CenterlineSectionArea")) \
-                if tree.GetPointData().GetArray("CenterlineSectionArea") else np.pi * vtk_to_numpy(
-                    tree.GetPointData().GetArray("MaximumInscribedSphereRadius")) ** 2
         # The section at the centre closes by about the area asked (its vertices move toward nearby
         # centerline points, not one centre: within 7 % on these models).
         vt.check_close(area[k] / rest_area[k], 1.0 - p / 100.0, 0.1 * (1.0 - p / 100.0),
