@@ -1203,9 +1203,11 @@ PlaneSection sectionAt(const VesselTree& tree, const SectionIndex& index, ArrayV
   if (!place.loop)
   {
     std::vector<int> spanning;
+    // (no seed found: the plane cuts none of the triangles the seed search went through)
+    const double searched = whole && !seeded ? std::end(SeedMargins)[-1] * r : -1.0;
     auto cutSpanning = [&](double margin) {
       place.margin = margin * r;
-      index.triangles(branch, s, place.margin, spanning);
+      index.triangles(branch, s, place.margin, spanning, searched);
       place.cut.clear();
       section = planeSection<Measure::WithClosure>(points, triangles, spanning, plane, &place.cut);
       return section.closed();
@@ -1349,19 +1351,25 @@ bool SectionIndex::spans(int t, int b, double s, double margin) const
   return wall && before && after;
 }
 
-void SectionIndex::triangles(int b, double s, double margin, std::vector<int>& out) const
+void SectionIndex::triangles(int b, double s, double margin, std::vector<int>& out, double searched) const
 {
   out.clear();
   const auto& branch = buckets(b);
   const double lo = s - branch.widest - margin, hi = s + margin;
   const size_t first = branch.bucketStart[bucket(branch, lo)], last = branch.bucketStart[bucket(branch, hi) + 1];
-  for (size_t k = first; k < last; ++k)
-  {
-    if (branch.begins[k] >= lo && branch.begins[k] <= hi && branch.ends[k] >= s - margin)
+  const size_t skipFrom = searched >= 0.0 ? branch.bucketStart[bucket(branch, s - searched)] : last;
+  const size_t skipTo = searched >= 0.0 ? branch.bucketStart[bucket(branch, s + searched) + 1] : last;
+  auto add = [&](size_t from, size_t to) {
+    for (size_t k = from; k < to; ++k)
     {
-      out.push_back(branch.triangles[k]);
+      if (branch.begins[k] >= lo && branch.begins[k] <= hi && branch.ends[k] >= s - margin)
+      {
+        out.push_back(branch.triangles[k]);
+      }
     }
-  }
+  };
+  add(first, std::max(first, std::min(skipFrom, last)));
+  add(std::max(first, std::min(skipTo, last)), last);
 }
 
 SectionMonitor::SectionMonitor(

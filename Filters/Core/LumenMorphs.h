@@ -215,8 +215,12 @@ class SectionIndex
 {
 public:
   SectionIndex(const VesselTree& tree, const SurfaceBinding& binding, const SurfaceMesh& mesh);
-  /** The triangles of `branch` whose span contains s (within `margin`). */
-  void triangles(int branch, double s, double margin, std::vector<int>& out) const;
+  /**
+   * The triangles of `branch` whose span contains s (within `margin`), in bucket order; but
+   * those beginning in the buckets within `searched` of s, when given (where findTriangle()
+   * with that margin found none the plane cuts), which add nothing to a section.
+   */
+  void triangles(int branch, double s, double margin, std::vector<int>& out, double searched = -1.0) const;
   /** Whether triangle t is a wall triangle of `branch` whose span reaches within `margin` of s. */
   bool spans(int t, int branch, double s, double margin) const;
   /**
