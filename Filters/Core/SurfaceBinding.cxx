@@ -372,14 +372,21 @@ double SurfaceBinding::checkFit(const VesselTree& tree) const
 
 std::vector<std::vector<double>> SurfaceBinding::measureRadius(const VesselTree& tree) const
 {
+  // The wall vertices' distances by the branch point nearest their projection, in one array:
+  // the points of a branch in turn, each one's distances together.
   const auto& branches = tree.branches();
-  std::vector<std::vector<std::vector<double>>> samples(branches.size());
+  std::vector<size_t> firstSlot(branches.size() + 1, 0);
   for (size_t b = 0; b < branches.size(); ++b)
   {
-    samples[b].resize(branches[b].points.size());
+    firstSlot[b + 1] = firstSlot[b] + branches[b].points.size();
   }
-  for (const auto& v : Vertices)
+  constexpr size_t NoSlot = std::numeric_limits<size_t>::max();
+  HugeBuffer<size_t> slotOf(Vertices.size());
+  std::vector<size_t> start(firstSlot.back() + 1, 0);
+  for (size_t k = 0; k < Vertices.size(); ++k)
   {
+    const auto& v = Vertices[k];
+    slotOf[k] = NoSlot;
     if (v.cap >= 0 || v.branch < 0)
     {
       continue;
@@ -391,32 +398,50 @@ std::vector<std::vector<double>> SurfaceBinding::measureRadius(const VesselTree&
     {
       --i;
     }
-    samples[v.branch][i].push_back(v.distance);
+    slotOf[k] = firstSlot[v.branch] + i;
+    ++start[slotOf[k] + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<double> distances(start.back());
+  {
+    std::vector<size_t> next(start.begin(), start.end() - 1);
+    for (size_t k = 0; k < Vertices.size(); ++k)
+    {
+      if (slotOf[k] != NoSlot)
+      {
+        distances[next[slotOf[k]]++] = Vertices[k].distance;
+      }
+    }
   }
   std::vector<std::vector<double>> radius(branches.size());
+  std::vector<double> pool;
   for (size_t b = 0; b < branches.size(); ++b)
   {
-    // Pool neighbouring points so that sparse meshes still give a value at every point.
-    const auto& pts = samples[b];
-    radius[b].assign(pts.size(), std::numeric_limits<double>::quiet_NaN());
-    for (size_t i = 0; i < pts.size(); ++i)
+    // Neighbouring points pooled, nearest first, until there are 8 distances (sparse meshes
+    // still give a value at every point): the median of that run of the array.
+    const size_t n = branches[b].points.size(), slot0 = firstSlot[b];
+    radius[b].assign(n, std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < n; ++i)
     {
-      std::vector<double> pool;
-      for (size_t w = 0; pool.size() < 8 && w < pts.size(); ++w)
+      size_t lo = i, hi = i + 1; // points [lo, hi)
+      for (size_t w = 1; start[slot0 + hi] - start[slot0 + lo] < 8 && w < n; ++w)
       {
-        if (i >= w)
-        {
-          pool.insert(pool.end(), pts[i - w].begin(), pts[i - w].end());
-        }
-        if (w > 0 && i + w < pts.size())
-        {
-          pool.insert(pool.end(), pts[i + w].begin(), pts[i + w].end());
-        }
+        lo = i >= w ? i - w : 0;
+        hi = std::min(n, i + w + 1);
       }
-      if (!pool.empty())
+      double* first = distances.data() + start[slot0 + lo];
+      double* last = distances.data() + start[slot0 + hi];
+      if (hi - lo > 1)
       {
-        std::nth_element(pool.begin(), pool.begin() + pool.size() / 2, pool.end());
-        radius[b][i] = pool[pool.size() / 2];
+        // (a copy: reordering the shared run in place would mix the points' distances)
+        pool.assign(first, last);
+        first = pool.data(), last = pool.data() + pool.size();
+      }
+      if (first != last)
+      {
+        double* const middle = first + (last - first) / 2;
+        std::nth_element(first, middle, last);
+        radius[b][i] = *middle;
       }
     }
   }
