@@ -380,6 +380,24 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
 SegmentSearch::CellCandidates::CellCandidates(
   const std::vector<std::vector<Candidate>>& lists, const SegmentSearch& search)
 {
+  // (sized first: a dozen arrays grown one value at a time spent as long copying as filling)
+  const size_t segments = Quad * search.Runs.size();
+  for (auto* field : { &AX, &AY, &AZ, &ABX, &ABY, &ABZ, &InverseLength2, &RadiusA, &RadiusB })
+  {
+    field->reserve(segments);
+  }
+  Index.reserve(segments);
+  size_t listed = 0;
+  for (const auto& list : lists)
+  {
+    listed += (list.size() + Quad - 1) / Quad * Quad;
+  }
+  for (auto* field : { &Least, &ChordAX, &ChordAY, &ChordAZ, &ChordABX, &ChordABY, &ChordABZ, &ChordInverseLength2,
+         &Deviation, &InverseMaxRadius2 })
+  {
+    field->reserve(listed);
+  }
+  RunIndex.reserve(listed);
   for (const Run& run : search.Runs)
   {
     for (int k = 0; k < Quad; ++k)
