@@ -461,22 +461,24 @@ int vtkVesselMorphFilter::RequestData(
     // Cell normals of a surface of triangles come out of the pass that looks for turned triangles.
     const bool withCellNormals = cellNormalsArray(surface) &&
       static_cast<vtkIdType>(model.Mesh.triangles.size()) == surface->GetNumberOfCells();
-    if (model.RestTriangleNormals.empty())
+    // A whole surface's point normals are summed again around the moved triangles in the pass
+    // that looks for turned ones.
+    const bool sumPointNormals = pointNormalsArray(surface) && !model.Pieces->split();
+    if (sumPointNormals && model.RestVertexNormals.empty())
+    {
+      this->Model->RestVertexNormals =
+        vesselmorph::vertexNormals(model.Mesh.points, model.Mesh.triangles, this->Model->RestTriangleNormals);
+    }
+    else if (model.RestTriangleNormals.empty())
     {
       this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
     }
     const auto movedPoints = vesselmorph::movedVertices(model.Mesh, points);
     const auto moved = vesselmorph::movedTriangles(model.Mesh.triangles, movedPoints);
     auto* triangleNormals = withCellNormals ? &this->Model->TriangleNormals : nullptr;
-    // A whole surface's point normals are summed again around the moved triangles in the pass
-    // that looks for turned ones.
     std::optional<vesselmorph::MovedVertexNormals> movedNormals;
-    if (pointNormalsArray(surface) && !model.Pieces->split())
+    if (sumPointNormals)
     {
-      if (model.RestVertexNormals.empty())
-      {
-        this->Model->RestVertexNormals = vesselmorph::vertexNormals(model.Mesh.points, model.Mesh.triangles);
-      }
       movedNormals.emplace(
         points, model.Mesh.triangles, moved, model.RestVertexNormals, model.RestTriangleNormals, triangleNormals);
     }

@@ -232,19 +232,49 @@ void validate(const AneurysmParameters& p)
   }
 }
 
-HugeVector<Vec3> vertexNormals(
-  ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
+namespace
 {
-  HugeVector<Vec3> normals(points.size(), Vec3::Zero());
-  for (const auto& tri : triangles)
+/**
+ * The sums of the triangles' cross products at their vertices (the length of one is twice the
+ * area: area-weighted), and each triangle's unit normal into `unitNormals` when given.
+ */
+HugeVector<Vec3> crossProductSums(
+  ArrayView<Vec3> points, ArrayView<Triangle> triangles, HugeVector<Vec3>* unitNormals)
+{
+  HugeVector<Vec3> sums(points.size(), Vec3::Zero());
+  for (size_t t = 0; t < triangles.size(); ++t)
   {
-    // The cross product's length is twice the area: an area-weighted sum.
+    const auto& tri = triangles[t];
     const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
     for (auto id : tri)
     {
-      normals[id] += n;
+      sums[id] += n;
+    }
+    if (unitNormals)
+    {
+      (*unitNormals)[t] = unit(n);
     }
   }
+  return sums;
+}
+}
+
+HugeVector<Vec3> vertexNormals(
+  ArrayView<Vec3> points, ArrayView<Triangle> triangles, HugeVector<Vec3>& triangleNormals)
+{
+  triangleNormals.resize(triangles.size());
+  HugeVector<Vec3> normals = crossProductSums(points, triangles, &triangleNormals);
+  for (auto& n : normals)
+  {
+    n = unit(n);
+  }
+  return normals;
+}
+
+HugeVector<Vec3> vertexNormals(
+  ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
+{
+  HugeVector<Vec3> normals = crossProductSums(points, triangles, nullptr);
   pieces.sumShared(normals);
   for (int round = 0; round < smoothing; ++round)
   {

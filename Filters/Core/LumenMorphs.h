@@ -159,6 +159,13 @@ HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> trian
   int smoothing = 0, const Pieces& pieces = Pieces());
 
 /**
+ * vertexNormals(points, triangles) of a whole surface, with triangleNormals() into
+ * `triangleNormals` from the same pass (each cross product taken once).
+ */
+HugeVector<Vec3> vertexNormals(
+  ArrayView<Vec3> points, ArrayView<Triangle> triangles, HugeVector<Vec3>& triangleNormals);
+
+/**
  * @brief vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`,
  * those of its rest shape (held by reference): summed again only at the vertices of the
  * triangles `moved` (from movedTriangles) and made unit when read, to the bit the same. The same
