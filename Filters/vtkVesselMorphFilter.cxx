@@ -473,8 +473,14 @@ int vtkVesselMorphFilter::RequestData(
     {
       this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
     }
-    const auto movedPoints = vesselmorph::movedVertices(model.Mesh, points);
-    const auto moved = vesselmorph::movedTriangles(model.Mesh.triangles, movedPoints);
+    // A slider moves the same vertices at each update: their triangles are the last update's.
+    if (auto movedNow = vesselmorph::movedVertices(model.Mesh, points); movedNow != model.MovedVertices)
+    {
+      this->Model->MovedTriangles = vesselmorph::movedTriangles(model.Mesh.triangles, movedNow);
+      this->Model->MovedVertices = std::move(movedNow);
+    }
+    const auto& movedPoints = model.MovedVertices;
+    const auto& moved = model.MovedTriangles;
     auto* triangleNormals = withCellNormals ? &this->Model->TriangleNormals : nullptr;
     std::optional<vesselmorph::MovedVertexNormals> movedNormals;
     if (sumPointNormals)

@@ -1439,25 +1439,30 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
   // Only sections near moved vertices can change: the arc-length range of moved vertices per branch.
   const auto& vertices = Binding.vertices();
   const size_t branches = Tree.branches().size();
-  std::vector<double> movedFirst(branches, Infinity), movedLast(branches, -Infinity);
-  std::mutex merging;
-  parallelFor(vertices.size(), [&](size_t begin, size_t end) {
-    std::vector<double> first(branches, Infinity), last(branches, -Infinity);
-    for (size_t i = begin; i < end; ++i)
-    {
-      if (vertices[i].branch >= 0 && moved[i])
+  if (MovedFirst.size() != branches || !std::equal(moved.begin(), moved.end(), LastMoved.begin(), LastMoved.end()))
+  {
+    MovedFirst.assign(branches, Infinity), MovedLast.assign(branches, -Infinity);
+    std::mutex merging;
+    parallelFor(vertices.size(), [&](size_t begin, size_t end) {
+      std::vector<double> first(branches, Infinity), last(branches, -Infinity);
+      for (size_t i = begin; i < end; ++i)
       {
-        first[vertices[i].branch] = std::min(first[vertices[i].branch], vertices[i].s);
-        last[vertices[i].branch] = std::max(last[vertices[i].branch], vertices[i].s);
+        if (vertices[i].branch >= 0 && moved[i])
+        {
+          first[vertices[i].branch] = std::min(first[vertices[i].branch], vertices[i].s);
+          last[vertices[i].branch] = std::max(last[vertices[i].branch], vertices[i].s);
+        }
       }
-    }
-    const std::lock_guard<std::mutex> lock(merging);
-    for (size_t b = 0; b < branches; ++b)
-    {
-      movedFirst[b] = std::min(movedFirst[b], first[b]);
-      movedLast[b] = std::max(movedLast[b], last[b]);
-    }
-  });
+      const std::lock_guard<std::mutex> lock(merging);
+      for (size_t b = 0; b < branches; ++b)
+      {
+        MovedFirst[b] = std::min(MovedFirst[b], first[b]);
+        MovedLast[b] = std::max(MovedLast[b], last[b]);
+      }
+    });
+    LastMoved.assign(moved.begin(), moved.end());
+  }
+  std::vector<double> movedFirst = MovedFirst, movedLast = MovedLast;
   pieces.min(movedFirst);
   pieces.max(movedLast);
   // A piece's share of a section never closes up: split surfaces always take the wide span,

@@ -457,6 +457,10 @@ private:
   std::vector<PlaneSection> Rest;
   std::vector<SectionPlace> Places; // each place's plane and the triangles its sections are cut from
   std::vector<char> Measured;
+  // The last update's moved vertices and their arc-length range on each branch (a slider moves
+  // the same vertices at each update: the range is found again only when they change).
+  HugeVector<char> LastMoved;
+  std::vector<double> MovedFirst, MovedLast;
   std::vector<size_t> First; // the first place at the same tree location (itself, mostly): measured for both
   std::atomic<size_t> Kept{ 0 }; // triangles kept by the places
   std::atomic<size_t> Unmoved{ 0 }, Followed{ 0 }, FollowedLast{ 0 }, Detours{ 0 }, Walked{ 0 }, Spanning{ 0 }, Repeated{ 0 };
