@@ -335,13 +335,15 @@ void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bo
     Vec3 lo, hi;
   };
   std::vector<Box> boxes; // of each used cell's points
+  // (any split of the points into cells gives the same answers: a cell's list is its points' box's)
+  const double perCell = 1.0 / cell;
   for (size_t i = 0; i < n; ++i)
   {
     if (cellOf[i] < 0)
     {
       continue;
     }
-    const Eigen::Array3d at = ((points[i] - lo) / cell).array().floor();
+    const Eigen::Array3d at = ((points[i] - lo) * perCell).array().floor();
     const long x = std::min(static_cast<long>(at[0]), nx - 1), y = std::min(static_cast<long>(at[1]), ny - 1),
                z = std::min(static_cast<long>(at[2]), nz - 1);
     int& id = compact[static_cast<size_t>(x + nx * (y + ny * z))];
