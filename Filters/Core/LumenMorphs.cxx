@@ -609,7 +609,8 @@ inline Vec3 edgeCrossing(const Vec3& a, const Vec3& b, double da, double db)
  * outward-facing surface runs (for a triangle wound about its normal n, (plane normal) x n).
  */
 template <Measure What>
-void addSegment(PlaneSection& section, const Vec3& down, const Vec3& up, const Plane& plane)
+__attribute__((always_inline)) inline void addSegment(
+  PlaneSection& section, const Vec3& down, const Vec3& up, const Plane& plane)
 {
   const Vec3& c = plane.center;
   const Vec3 c0 = down - c, c1 = up - c;
@@ -831,16 +832,17 @@ bool repeatedSection(ArrayView<Vec3> points, const SectionPlace& place, const Pl
     }
   }
   const auto& shared = place.lastShared;
-  section = PlaneSection();
+  PlaneSection summed; // (a local: its sums stay in registers)
   for (size_t j = 0; j < place.lastSummed.size(); ++j)
   {
     const auto& corners = shared.corners[j];
     const auto& sides = place.lastSides;
     const unsigned above = sides[corners[0]] | sides[corners[1]] << 1 | sides[corners[2]] << 2;
     addKnownCut(
-      section, above, [&](int k) -> const Vec3& { return points[shared.vertices[corners[k]]]; },
+      summed, above, [&](int k) -> const Vec3& { return points[shared.vertices[corners[k]]]; },
       [&](int k) { return distances[corners[k]]; }, plane);
   }
+  section = summed;
   return true;
 }
 
