@@ -478,6 +478,12 @@ int vtkVesselMorphFilter::RequestData(
     {
       this->Model->MovedTriangles = vesselmorph::movedTriangles(model.Mesh.triangles, movedNow);
       this->Model->MovedVertices = std::move(movedNow);
+      this->Model->MovedCorners.clear();
+    }
+    if (sumPointNormals && model.MovedCorners.empty())
+    {
+      this->Model->MovedCorners =
+        vesselmorph::movedCorners(model.Mesh.triangles, model.MovedTriangles, model.Mesh.points.size());
     }
     const auto& movedPoints = model.MovedVertices;
     const auto& moved = model.MovedTriangles;
@@ -485,8 +491,8 @@ int vtkVesselMorphFilter::RequestData(
     std::optional<vesselmorph::MovedVertexNormals> movedNormals;
     if (sumPointNormals)
     {
-      movedNormals.emplace(
-        points, model.Mesh.triangles, moved, model.RestVertexNormals, model.RestTriangleNormals, triangleNormals);
+      movedNormals.emplace(points, model.Mesh.triangles, moved, model.MovedCorners, model.RestVertexNormals,
+        model.RestTriangleNormals, triangleNormals);
     }
     const int folded = movedNormals
       ? movedNormals->turned()

@@ -40,8 +40,11 @@ struct vtkVesselMorphModel
   vesselmorph::HugeVector<vesselmorph::Vec3> TriangleNormals;
   /** For a whole surface with point normals: the rest shape's vertex normals. */
   vesselmorph::HugeVector<vesselmorph::Vec3> RestVertexNormals;
-  /** The last update's moved vertices (from movedVertices) and the triangles they are corners of. */
-  vesselmorph::HugeVector<char> MovedVertices, MovedTriangles;
+  /**
+   * The last update's moved vertices (from movedVertices), the triangles they are corners of and,
+   * for the point normals, those triangles' corners.
+   */
+  vesselmorph::HugeVector<char> MovedVertices, MovedTriangles, MovedCorners;
   /** The last update's morphed points, whose memory (already resident) the next one reuses. */
   vesselmorph::HugeVector<vesselmorph::Vec3> PointStorage;
   /** Distinguishes successive models, so that tools can cache what they derive from one. */

@@ -402,25 +402,16 @@ HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardN
 }
 
 MovedVertexNormals::MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved,
-  ArrayView<Vec3> restNormals, ArrayView<Vec3> restTriangleNormals, HugeVector<Vec3>* triangleNormals)
+  ArrayView<char> corners, ArrayView<Vec3> restNormals, ArrayView<Vec3> restTriangleNormals,
+  HugeVector<Vec3>* triangleNormals)
   : Rest(restNormals)
-  , Again(after.size(), 0)
+  , Again(corners)
   , Sums(after.size())
 {
   // The vertices of moved triangles sum their triangles' normals again, in the same order; the
   // others keep their rest normals, and are not touched here (two passes over all the points
   // fewer: the caller reads each normal once, into its output). Their sums start from zero in
   // one pass along the points (set at each triangle's vertices, they would be as many misses).
-  for (size_t t = 0; t < triangles.size(); ++t)
-  {
-    if (moved[t])
-    {
-      for (auto id : triangles[t])
-      {
-        Again[id] = 1;
-      }
-    }
-  }
   for (size_t i = 0; i < Sums.size(); ++i)
   {
     if (Again[i])
@@ -480,6 +471,22 @@ HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> m
     }
   });
   return moved;
+}
+
+HugeVector<char> movedCorners(ArrayView<Triangle> triangles, ArrayView<char> moved, size_t vertices)
+{
+  HugeVector<char> corners(vertices, 0);
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (moved[t])
+    {
+      for (auto id : triangles[t])
+      {
+        corners[id] = 1;
+      }
+    }
+  }
+  return corners;
 }
 
 HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)

@@ -167,16 +167,18 @@ HugeVector<Vec3> vertexNormals(
 
 /**
  * @brief vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`,
- * those of its rest shape (held by reference): summed again only at the vertices of the
- * triangles `moved` (from movedTriangles) and made unit when read, to the bit the same. The same
- * pass over the triangles does what turnedTriangles() does (its `restNormals` here
- * `restTriangleNormals`; `triangleNormals` as its `normals`): their cross products are at hand.
+ * those of its rest shape (held by reference): summed again only at `corners` (from
+ * movedCorners, held by reference), the vertices of the triangles `moved` (from movedTriangles),
+ * and made unit when read, to the bit the same. The same pass over the triangles does what
+ * turnedTriangles() does (its `restNormals` here `restTriangleNormals`; `triangleNormals` as its
+ * `normals`): their cross products are at hand.
  */
 class MovedVertexNormals
 {
 public:
   MovedVertexNormals(ArrayView<Vec3> after, ArrayView<Triangle> triangles, ArrayView<char> moved,
-    ArrayView<Vec3> restNormals, ArrayView<Vec3> restTriangleNormals, HugeVector<Vec3>* triangleNormals = nullptr);
+    ArrayView<char> corners, ArrayView<Vec3> restNormals, ArrayView<Vec3> restTriangleNormals,
+    HugeVector<Vec3>* triangleNormals = nullptr);
   size_t size() const { return Again.size(); }
   /** How many moved triangles turned over, as turnedTriangles() counts them. */
   int turned() const { return Turned; }
@@ -187,7 +189,7 @@ public:
 
 private:
   ArrayView<Vec3> Rest;
-  HugeVector<char> Again; // the vertices of moved triangles
+  ArrayView<char> Again; // the vertices of moved triangles
   HugeVector<Vec3> Sums;  // theirs (only theirs are written)
   int Turned = 0;
 };
@@ -197,6 +199,9 @@ HugeVector<char> movedVertices(const SurfaceMesh& mesh, ArrayView<Vec3> after);
 
 /** Per triangle, 1 when a vertex of it moved (`movedVertices`, from movedVertices), else 0. */
 HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> movedVertices);
+
+/** Per vertex, 1 when it is a corner of a triangle `moved` (from movedTriangles), else 0. */
+HugeVector<char> movedCorners(ArrayView<Triangle> triangles, ArrayView<char> moved, size_t vertices);
 
 /** The unit normal of each triangle at `points` (zero for a degenerate one). */
 HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);

@@ -265,7 +265,9 @@ TEST(TurnedTriangles, CountedWithTheNewNormalsOrWithoutThem)
   // And in the pass that sums the vertex normals again, with the same triangle normals to the bit.
   HugeVector<Vec3> summedWith;
   const auto restVertexNormals = vertexNormals(t.mesh.points, t.mesh.triangles);
-  EXPECT_EQ(MovedVertexNormals(after, t.mesh.triangles, moved, restVertexNormals, rest, &summedWith).turned(), turned);
+  const auto corners = movedCorners(t.mesh.triangles, moved, t.mesh.points.size());
+  EXPECT_EQ(
+    MovedVertexNormals(after, t.mesh.triangles, moved, corners, restVertexNormals, rest, &summedWith).turned(), turned);
   for (size_t k = 0; k < t.mesh.triangles.size(); ++k)
   {
     if (moved[k])
@@ -290,7 +292,9 @@ TEST(VertexNormals, FoundAgainAroundMovedTrianglesOnly)
   const auto moved = movedTriangles(t.mesh.triangles, movedVertices(t.mesh, after));
   const auto rest = vertexNormals(t.mesh.points, t.mesh.triangles);
   const auto afresh = vertexNormals(after, t.mesh.triangles);
-  const MovedVertexNormals updated(after, t.mesh.triangles, moved, rest, triangleNormals(t.mesh.points, t.mesh.triangles));
+  const auto corners = movedCorners(t.mesh.triangles, moved, t.mesh.points.size());
+  const MovedVertexNormals updated(
+    after, t.mesh.triangles, moved, corners, rest, triangleNormals(t.mesh.points, t.mesh.triangles));
   EXPECT_EQ(updated.turned(), 0);
   ASSERT_EQ(updated.size(), afresh.size());
   int turned = 0;
