@@ -4,7 +4,7 @@ import math
 import numpy as np
 
 import vesselmorph_testing as vt
-from paraview.simple import IdealizedVessel, OutputPort, Stenosis, VesselModel
+from paraview.simple import GenerateSurfaceNormals, IdealizedVessel, OutputPort, Stenosis, VesselModel
 
 vt.require_plugin()
 
@@ -57,6 +57,23 @@ for change in ({"Width": 2.5}, {"Center": [0.1, 0.0, 7.0]}, {"Profile": "Cosine"
                      AreaReduction=stenosis.AreaReduction, Width=stenosis.Width, Profile=stenosis.Profile)
     vt.check(np.array_equal(np.asarray(vt.fetch(stenosis, 0).Points), np.asarray(vt.fetch(fresh, 0).Points)),
              "after %s: the driven filter's surface is a new filter's" % change)
+
+# With point normals (summed again only around the moved triangles): changes that move the same
+# vertices and changes that move others give a new filter's normals, to the bit.
+with_normals = GenerateSurfaceNormals(Input=OutputPort(vessel, 0), Splitting=0)
+rest_normals = np.asarray(vt.fetch(with_normals, 0).PointData["Normals"])
+driven = Stenosis(Input=with_normals, Centerlines=OutputPort(vessel, 1), Center=[0.3, 0.2, 10.0], Width=sigma)
+for change in ({"AreaReduction": 50}, {"AreaReduction": 55}, {"Center": [0.1, 0.0, 7.0]}, {"Width": 2.5},
+               {"AreaReduction": 60}):
+    for name, value in change.items():
+        setattr(driven, name, value)
+    fresh = Stenosis(Input=with_normals, Centerlines=OutputPort(vessel, 1), Center=list(driven.Center),
+                     AreaReduction=driven.AreaReduction, Width=driven.Width)
+    normals = np.asarray(vt.fetch(driven, 0).PointData["Normals"])
+    vt.check(np.array_equal(normals, np.asarray(vt.fetch(fresh, 0).PointData["Normals"])),
+             "after %s: the driven filter's point normals are a new filter's" % change)
+    turned = np.abs(normals - rest_normals).max()
+    vt.check(turned > 0.05, "after %s: the point normals turned (by up to %.3g)" % (change, turned))
 
 # Cosine profile: zero beyond 2 sigma, same exact centre.
 cosine = Stenosis(Input=OutputPort(vessel, 0), Centerlines=OutputPort(vessel, 1), Center=[0, 0, 10],
