@@ -670,28 +670,40 @@ void addKnownCut(PlaneSection& section, unsigned above, Point&& point, Distance&
 }
 
 /**
+ * The two edges of a triangle (its vertices at signed distances d from a plane) the plane
+ * crosses, into `crossed` (k: from vertex k to vertex k + 1). False when it misses the triangle.
+ */
+inline bool crossedEdges(const double d[3], int crossed[2])
+{
+  int found = 0;
+  for (int k = 0; k < 3 && found < 2; ++k)
+  {
+    if ((d[k] >= 0.0) != (d[(k + 1) % 3] >= 0.0))
+    {
+      crossed[found++] = k;
+    }
+  }
+  return found == 2;
+}
+
+/**
  * Adds the cut of triangle `tri` (its vertices at signed distances d from the plane) to a
- * section; `crossed` receives the two edges the plane crosses (k: from tri[k] to tri[k + 1]).
- * False when the plane misses the triangle.
+ * section; `crossed` receives the two edges the plane crosses, as crossedEdges(). False when the
+ * plane misses the triangle.
  */
 template <Measure What, class Vertices>
 bool addCut(PlaneSection& section, ArrayView<Vec3> points, const Vertices& tri, const double d[3], const Plane& plane,
   int crossed[2])
 {
-  Vec3 crossing[2]; // down, up
-  int found = 0;
-  for (int k = 0; k < 3 && found < 2; ++k)
-  {
-    const double a = d[k], b = d[(k + 1) % 3];
-    if ((a >= 0.0) != (b >= 0.0))
-    {
-      crossed[found++] = k;
-      crossing[a >= 0.0 ? 0 : 1] = edgeCrossing(points[tri[k]], points[tri[(k + 1) % 3]], a, b);
-    }
-  }
-  if (found < 2)
+  if (!crossedEdges(d, crossed))
   {
     return false;
+  }
+  Vec3 crossing[2]; // down, up
+  for (int e = 0; e < 2; ++e)
+  {
+    const int k = crossed[e], next = (k + 1) % 3;
+    crossing[d[k] >= 0.0 ? 0 : 1] = edgeCrossing(points[tri[k]], points[tri[next]], d[k], d[next]);
   }
   addSegment<What>(section, crossing[0], crossing[1], plane);
   return true;
@@ -911,6 +923,19 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
     return false;
   }
   cut.push_back(cutTriangle(seed, triangles[seed], above));
+  // The triangle after t is across one of its edges: start loading their vertex ids and
+  // neighbours while t is measured (t's own neighbours were asked for a step ago).
+  auto prefetchAround = [&](int t) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (const int n = index.across(t, k); n >= 0)
+      {
+        __builtin_prefetch(&triangles[n]);
+        index.prefetchAcross(n);
+      }
+    }
+  };
+  prefetchAround(seed);
   const int seedExits[2] = { crossed[0], crossed[1] };
   for (const int firstExit : seedExits)
   {
@@ -927,21 +952,12 @@ bool walkCut(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triang
       {
         break;
       }
-      index.prefetchAcross(next);
+      prefetchAround(next);
       if (!accept(next))
       {
         break;
       }
       const auto& tri = triangles[next];
-      // The triangle after this one is across one of its edges: start loading their vertex ids
-      // while this one is measured (its neighbours are in by now, asked for above).
-      for (int k = 0; k < 3; ++k)
-      {
-        if (const int n = index.across(next, k); n >= 0)
-        {
-          __builtin_prefetch(&triangles[n]);
-        }
-      }
       above = plane.sides(points, tri, d);
       addCut<What>(section, points, tri, d, plane, crossed); // (entered across a crossed edge: it is cut)
       cut.push_back(cutTriangle(next, tri, above));
@@ -1004,27 +1020,28 @@ private:
 };
 
 /**
- * The section of a loop cut earlier (`loop`, in its order round): the triangles whose vertices
- * all kept their side of the plane are cut as before, in the same order; where some crossed,
- * the moved cut is walked across the triangles' edges, each `accept`ed, until it is back on the
- * loop, going on round from there (`detours` counts these walks). False when the walk does not
- * come back within `Detour` triangles, or comes back against the loop's direction. `summed`
- * receives the triangles cut, in order, and `others` the loop's triangles that were not.
+ * The loop a loop cut earlier (`loop`, in its order round) has moved to: the triangles whose
+ * vertices all kept their side of the plane are cut as before, in the same order; where some
+ * crossed, the moved cut is walked across the triangles' edges, each `accept`ed, until it is
+ * back on the loop, going on round from there (`detours` counts these walks). False when the walk
+ * does not come back within `Detour` triangles, or comes back against the loop's direction.
+ * `summed` receives the triangles cut, in order (loopSection() sums them), and `others` the
+ * loop's triangles that were not.
  */
 template <class Accept>
 bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Triangle> triangles,
-  const std::vector<CutTriangle>& loop, const Plane& plane, Accept&& accept, PlaneSection& section, size_t& detours,
+  const std::vector<CutTriangle>& loop, const Plane& plane, Accept&& accept, size_t& detours,
   LoopPositions& positions, std::vector<CutTriangle>& summed, std::vector<CutTriangle>& others)
 {
   constexpr size_t Detour = 64;
   const size_t n = loop.size();
-  std::vector<double> distances(3 * n);
   std::vector<char> kept(n);
   summed.clear();
   others.clear();
+  double d[3];
   for (size_t i = 0; i < n; ++i)
   {
-    const unsigned sides = plane.sides(points, loop[i].vertices, &distances[3 * i]);
+    const unsigned sides = plane.sides(points, loop[i].vertices, d);
     kept[i] = sides == loop[i].sides;
     if (!kept[i])
     {
@@ -1037,7 +1054,6 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
   {
     return false;
   }
-  section = PlaneSection();
   int crossed[2];
   bool positionsFilled = false;
   // Edge k of triangle t crossed (its ends on either side), by the sides recorded for it.
@@ -1046,10 +1062,6 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
   {
     if (kept[i])
     {
-      const double* d = &distances[3 * i];
-      addKnownCut(
-        section, loop[i].sides, [&](int k) -> const Vec3& { return points[loop[i].vertices[k]]; },
-        [&](int k) { return d[k]; }, plane);
       summed.push_back(loop[i]);
       ++done;
       continue;
@@ -1104,9 +1116,8 @@ bool followLoop(const SectionIndex& index, ArrayView<Vec3> points, ArrayView<Tri
       {
         return false;
       }
-      double d[3];
       const unsigned sides = plane.sides(points, triangles[next], d);
-      addCut<Measure::AreaAndNearest>(section, points, triangles[next], d, plane, crossed); // (entered across a crossed edge: it is cut)
+      crossedEdges(d, crossed); // (entered across a crossed edge: it is cut)
       const auto& tri = triangles[next];
       summed.push_back(cutTriangle(next, tri, sides));
       const std::int64_t c = tri[crossed[0]], e = tri[(crossed[0] + 1) % 3];
@@ -1556,7 +1567,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
       bool loop = false, closed = false;
       auto followLast = [&] {
         previous.swap(summed);
-        return followLoop(Index, after, Mesh.triangles, previous, plane, inSpan, now, detours, positions, summed, others);
+        return followLoop(Index, after, Mesh.triangles, previous, plane, inSpan, detours, positions, summed, others);
       };
       if (repeated)
       {
@@ -1578,7 +1589,7 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
         Detours += detours;
         loop = true;
       }
-      else if (place.loop && followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, now, detours, positions, summed, others))
+      else if (place.loop && followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, detours, positions, summed, others))
       {
         ++Followed;
         Detours += detours;

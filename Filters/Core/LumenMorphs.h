@@ -245,7 +245,7 @@ public:
   int findTriangle(int branch, double s, double margin, Accept&& accept, double searched = -1.0) const;
   /** The triangle across edge (tri[k], tri[k + 1]) of triangle t; -1 at boundary and non-manifold edges. */
   int across(int t, int k) const { return Neighbours[t][k]; }
-  /** Starts loading triangle t's neighbours (a walk asks for them next, after its bindings and points). */
+  /** Starts loading triangle t's neighbours (a walk asks for them a step later). */
   void prefetchAcross(int t) const { __builtin_prefetch(&Neighbours[t]); }
 
 private:
