@@ -724,8 +724,9 @@ PlaneSection planeSection(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   double d[3];
   for (int t : selected)
   {
+    // (most of them miss the plane: told here, without a call)
     const unsigned above = plane.sides(points, triangles[t], d);
-    if (addCut<What>(section, points, triangles[t], d, plane, crossed) && cut)
+    if (above != 0 && above != 7 && addCut<What>(section, points, triangles[t], d, plane, crossed) && cut)
     {
       cut->push_back(cutTriangle(t, triangles[t], above));
     }

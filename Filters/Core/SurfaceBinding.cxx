@@ -189,7 +189,7 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
   // (within 1.5 radii of it and 2 along it: within 2.5 radii of the end). The triangles are
   // visited once, each tried against the ends within reach along x (sorted by it).
   std::vector<std::vector<int>> candidatesOf(ends.size());
-  std::vector<int> seeds(ends.size(), -1);
+  std::vector<int> seeds(ends.size(), -1); // each end's seed, by its place among the end's candidates
   std::vector<double> seedRadial(ends.size(), std::numeric_limits<double>::infinity());
   std::vector<int> byX;
   double reach = 0.0;
@@ -229,11 +229,13 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
         if (radial < seedRadial[byX[k]])
         {
           seedRadial[byX[k]] = radial;
-          seeds[byX[k]] = static_cast<int>(t);
+          seeds[byX[k]] = static_cast<int>(candidatesOf[byX[k]].size()) - 1;
         }
       }
     }
   }
+  constexpr std::uint32_t NoCorner = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> firstCorner; // of each point among an end's corners (reset after each end)
   for (size_t e = 0; e < ends.size(); ++e)
   {
     const End& end = ends[e];
@@ -243,39 +245,46 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
     {
       continue;
     }
-    // The cap: the candidates connected to the seed through shared points.
-    std::vector<std::pair<std::int64_t, int>> corners; // (point, candidate triangle), by point
-    for (int t : candidates)
+    // The cap: the candidates connected to the seed through shared points. Corners are (point,
+    // place among the candidates), by point: each point's corners follow on from its first.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> corners;
+    for (size_t j = 0; j < candidates.size(); ++j)
     {
-      for (auto id : mesh.triangles[t])
+      for (auto id : mesh.triangles[candidates[j]])
       {
-        corners.push_back({ id, t });
+        corners.push_back({ id, static_cast<std::uint32_t>(j) });
       }
     }
     std::sort(corners.begin(), corners.end());
-    // Candidates are in increasing order: a triangle's place among them flags it as reached.
-    auto place = [&](int t) { return std::lower_bound(candidates.begin(), candidates.end(), t) - candidates.begin(); };
+    firstCorner.resize(mesh.points.size(), NoCorner);
+    for (size_t k = corners.size(); k-- > 0;)
+    {
+      firstCorner[corners[k].first] = static_cast<std::uint32_t>(k);
+    }
     std::vector<char> reached(candidates.size(), 0);
-    reached[place(seed)] = 1;
-    std::vector<int> region{ seed }, stack{ seed };
+    reached[seed] = 1;
+    std::vector<int> region{ candidates[seed] }, stack{ seed };
     while (!stack.empty())
     {
-      const int t = stack.back();
+      const int j = stack.back();
       stack.pop_back();
-      for (auto id : mesh.triangles[t])
+      for (auto id : mesh.triangles[candidates[j]])
       {
-        auto corner = std::lower_bound(corners.begin(), corners.end(), std::make_pair(std::int64_t(id), -1));
-        for (; corner != corners.end() && corner->first == id; ++corner)
+        for (size_t k = firstCorner[id]; k < corners.size() && corners[k].first == id; ++k)
         {
-          const int u = corner->second;
-          if (!reached[place(u)])
+          const std::uint32_t u = corners[k].second;
+          if (!reached[u])
           {
-            reached[place(u)] = 1;
-            region.push_back(u);
-            stack.push_back(u);
+            reached[u] = 1;
+            region.push_back(candidates[u]);
+            stack.push_back(static_cast<int>(u));
           }
         }
       }
+    }
+    for (const auto& corner : corners)
+    {
+      firstCorner[corner.first] = NoCorner;
     }
     const PlaneFit fit = fitPlane(mesh, region);
     if (region.size() < 3 || !isPlanar(fit))
