@@ -162,7 +162,7 @@ int vtkSimVascularCenterlinesFilter::RequestData(
     std::vector<double> area(converted.points.size(), std::nan(""));
     if (surface)
     {
-      const auto binding = vesselmorph::SurfaceBinding::bind(tree, mesh);
+      const auto binding = vesselmorph::SurfaceBinding::bind(tree, mesh, false);
       binding.checkFit(tree);
       const vesselmorph::SectionIndex index(tree, binding, mesh);
       area = vesselmorph::sectionAreas(tree, index, mesh, converted.where);

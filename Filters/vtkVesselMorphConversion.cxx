@@ -299,7 +299,7 @@ VesselTree buildVesselTree(vtkDataSet* centerlines, vtkDataArray* radius, const 
   VesselTree tree = VesselTree::fromCenterlines(toCenterlineInput(centerlines, radius), options);
   if (!tree.hasRadius() && surface)
   {
-    const auto measured = SurfaceBinding::bind(tree, *surface).measureRadius(tree);
+    const auto measured = SurfaceBinding::bind(tree, *surface, false).measureRadius(tree);
     for (size_t b = 0; b < measured.size(); ++b)
     {
       tree.setBranchRadius(static_cast<int>(b), measured[b]);

@@ -106,7 +106,7 @@ void recomputeNormals(vtkPolyData* output, vtkVesselMorphModel& model, vesselmor
     {
       // Only triangles: cell c is triangle c.
       array = vectorArrayLike(cellNormals, cells,
-        [&](vtkIdType c) { return moved[c] ? model.TriangleNormals[c] : model.RestTriangleNormals[c]; });
+        [&](vtkIdType c) { return moved[c] ? model.TriangleNormals[c] : model.Binding.triangleNormals()[c]; });
     }
     else
     {
@@ -466,12 +466,7 @@ int vtkVesselMorphFilter::RequestData(
     const bool sumPointNormals = pointNormalsArray(surface) && !model.Pieces->split();
     if (sumPointNormals && model.RestVertexNormals.empty())
     {
-      this->Model->RestVertexNormals =
-        vesselmorph::vertexNormals(model.Mesh.points, model.Mesh.triangles, this->Model->RestTriangleNormals);
-    }
-    else if (model.RestTriangleNormals.empty())
-    {
-      this->Model->RestTriangleNormals = vesselmorph::triangleNormals(model.Mesh.points, model.Mesh.triangles);
+      this->Model->RestVertexNormals = vesselmorph::vertexNormals(model.Mesh.points, model.Mesh.triangles);
     }
     // A slider moves the same vertices at each update: their triangles are the last update's.
     if (auto movedNow = vesselmorph::movedVertices(model.Mesh, points); movedNow != model.MovedVertices)
@@ -492,11 +487,11 @@ int vtkVesselMorphFilter::RequestData(
     if (sumPointNormals)
     {
       movedNormals.emplace(points, model.Mesh.triangles, moved, model.MovedCorners, model.RestVertexNormals,
-        model.RestTriangleNormals, triangleNormals);
+        model.Binding.triangleNormals(), triangleNormals);
     }
     const int folded = movedNormals
       ? movedNormals->turned()
-      : vesselmorph::turnedTriangles(model.Mesh.triangles, points, moved, model.RestTriangleNormals, triangleNormals);
+      : vesselmorph::turnedTriangles(model.Mesh.triangles, points, moved, model.Binding.triangleNormals(), triangleNormals);
     if (folded > 0)
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "

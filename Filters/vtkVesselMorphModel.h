@@ -34,8 +34,6 @@ struct vtkVesselMorphModel
   vtkMTimeType CenterlinesTime = 0;
   std::string RadiusArray;
   double ControlPointSpacing = 0.0;
-  /** The rest shape's triangle normals, found the first time a tool checks for turned triangles. */
-  vesselmorph::HugeVector<vesselmorph::Vec3> RestTriangleNormals;
   /** For a surface of triangles with cell normals: the last update's, of its moved triangles (memory reused). */
   vesselmorph::HugeVector<vesselmorph::Vec3> TriangleNormals;
   /** For a whole surface with point normals: the rest shape's vertex normals. */

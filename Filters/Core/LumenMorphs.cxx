@@ -232,49 +232,19 @@ void validate(const AneurysmParameters& p)
   }
 }
 
-namespace
-{
-/**
- * The sums of the triangles' cross products at their vertices (the length of one is twice the
- * area: area-weighted), and each triangle's unit normal into `unitNormals` when given.
- */
-HugeVector<Vec3> crossProductSums(
-  ArrayView<Vec3> points, ArrayView<Triangle> triangles, HugeVector<Vec3>* unitNormals)
-{
-  HugeVector<Vec3> sums(points.size(), Vec3::Zero());
-  for (size_t t = 0; t < triangles.size(); ++t)
-  {
-    const auto& tri = triangles[t];
-    const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
-    for (auto id : tri)
-    {
-      sums[id] += n;
-    }
-    if (unitNormals)
-    {
-      (*unitNormals)[t] = unit(n);
-    }
-  }
-  return sums;
-}
-}
-
-HugeVector<Vec3> vertexNormals(
-  ArrayView<Vec3> points, ArrayView<Triangle> triangles, HugeVector<Vec3>& triangleNormals)
-{
-  triangleNormals.resize(triangles.size());
-  HugeVector<Vec3> normals = crossProductSums(points, triangles, &triangleNormals);
-  for (auto& n : normals)
-  {
-    n = unit(n);
-  }
-  return normals;
-}
-
 HugeVector<Vec3> vertexNormals(
   ArrayView<Vec3> points, ArrayView<Triangle> triangles, int smoothing, const Pieces& pieces)
 {
-  HugeVector<Vec3> normals = crossProductSums(points, triangles, nullptr);
+  HugeVector<Vec3> normals(points.size(), Vec3::Zero());
+  for (const auto& tri : triangles)
+  {
+    // The cross product's length is twice the area: an area-weighted sum.
+    const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
+    for (auto id : tri)
+    {
+      normals[id] += n;
+    }
+  }
   pieces.sumShared(normals);
   for (int round = 0; round < smoothing; ++round)
   {
@@ -487,19 +457,6 @@ HugeVector<char> movedCorners(ArrayView<Triangle> triangles, ArrayView<char> mov
     }
   }
   return corners;
-}
-
-HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles)
-{
-  HugeVector<Vec3> normals(triangles.size());
-  parallelFor(triangles.size(), [&](size_t begin, size_t end) {
-    for (size_t t = begin; t < end; ++t)
-    {
-      const auto& tri = triangles[t];
-      normals[t] = unit((points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]));
-    }
-  });
-  return normals;
 }
 
 int turnedTriangles(ArrayView<Triangle> triangles, ArrayView<Vec3> after, ArrayView<char> moved,

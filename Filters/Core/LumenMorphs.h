@@ -147,23 +147,9 @@ AneurysmBand aneurysmBand(
 HugeVector<Vec3> applyAneurysm(const SurfaceMesh& mesh, ArrayView<Vec3> outwardNormals, const AneurysmBand& band,
   const AneurysmParameters& p, HugeVector<Vec3> storage = {});
 
-/** n / |n|, zero for zero (one division where Eigen's normalized() and n / n.norm() take three). */
-inline Vec3 unit(const Vec3& n)
-{
-  const double length2 = n.squaredNorm();
-  return length2 > 0.0 ? Vec3(n * (1.0 / std::sqrt(length2))) : Vec3::Zero();
-}
-
 /** Area-weighted vertex normals (unit()), then `smoothing` rounds of averaging over each 1-ring. */
 HugeVector<Vec3> vertexNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles,
   int smoothing = 0, const Pieces& pieces = Pieces());
-
-/**
- * vertexNormals(points, triangles) of a whole surface, with triangleNormals() into
- * `triangleNormals` from the same pass (each cross product taken once).
- */
-HugeVector<Vec3> vertexNormals(
-  ArrayView<Vec3> points, ArrayView<Triangle> triangles, HugeVector<Vec3>& triangleNormals);
 
 /**
  * @brief vertexNormals(after, triangles) of a whole surface (one piece) from `restNormals`,
@@ -202,9 +188,6 @@ HugeVector<char> movedTriangles(ArrayView<Triangle> triangles, ArrayView<char> m
 
 /** Per vertex, 1 when it is a corner of a triangle `moved` (from movedTriangles), else 0. */
 HugeVector<char> movedCorners(ArrayView<Triangle> triangles, ArrayView<char> moved, size_t vertices);
-
-/** The unit normal of each triangle at `points` (zero for a degenerate one). */
-HugeVector<Vec3> triangleNormals(ArrayView<Vec3> points, ArrayView<Triangle> triangles);
 
 /**
  * How many of the triangles `moved` (from movedTriangles) turned over at `after`: their normal

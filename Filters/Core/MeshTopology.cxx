@@ -1,6 +1,7 @@
 #include "MeshTopology.h"
 
 #include "HugePages.h"
+#include "Parallel.h"
 
 #include <Eigen/Geometry>
 
@@ -114,6 +115,19 @@ HugeVector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles,
     }
   }
   return across;
+}
+
+HugeVector<Eigen::Vector3d> triangleNormals(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles)
+{
+  HugeVector<Eigen::Vector3d> normals(triangles.size());
+  parallelFor(triangles.size(), [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t)
+    {
+      const auto& tri = triangles[t];
+      normals[t] = unit((points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]));
+    }
+  });
+  return normals;
 }
 
 double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles)

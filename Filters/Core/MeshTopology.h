@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,16 @@ EdgeReport edgeReport(ArrayView<Triangle> triangles);
  * for fewer than 2^32 vertices and 2^32 / 3 triangles.
  */
 HugeVector<std::array<int, 3>> triangleNeighbours(ArrayView<Triangle> triangles, std::size_t vertices);
+
+/** n / |n|, zero for zero (one division where Eigen's normalized() and n / n.norm() take three). */
+inline Eigen::Vector3d unit(const Eigen::Vector3d& n)
+{
+  const double length2 = n.squaredNorm();
+  return length2 > 0.0 ? Eigen::Vector3d(n * (1.0 / std::sqrt(length2))) : Eigen::Vector3d::Zero();
+}
+
+/** The unit normal of each triangle at `points` (zero for a degenerate one). */
+HugeVector<Eigen::Vector3d> triangleNormals(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles);
 
 /** Signed volume enclosed by a closed triangle mesh (positive for outward orientation). */
 double signedVolume(ArrayView<Eigen::Vector3d> points, ArrayView<Triangle> triangles);

@@ -63,14 +63,6 @@ PlaneFit fitPlane(const SurfaceMesh& mesh, const std::vector<int>& triangles)
   return fit;
 }
 
-Vec3 triangleNormal(const SurfaceMesh& mesh, int t)
-{
-  const auto& tri = mesh.triangles[t];
-  const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
-  const double len = n.norm();
-  return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
-}
-
 /** The tree end with its outward tangent: the inlet's points upstream, the others downstream. */
 struct End
 {
@@ -119,10 +111,20 @@ const End* nearestEnd(const std::vector<End>& ends, const Vec3& p)
 bool isPlanar(const PlaneFit& fit) { return fit.maxResidual <= 1e-3 * fit.extent + 1e-9; }
 }
 
-std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
+std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh, HugeVector<Vec3>* triangleNormals)
 {
   const auto ends = treeEnds(tree);
   std::vector<Cap> caps;
+  // The unit normals asked for come out of the pass that screens the faces or finds the
+  // triangles near the ends (their points loaded once).
+  if (triangleNormals)
+  {
+    triangleNormals->resize(mesh.triangles.size());
+  }
+  auto crossProduct = [&](size_t t) {
+    const auto& tri = mesh.triangles[t];
+    return Vec3((mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]));
+  };
   if (!mesh.faceIds.empty())
   {
     // A plane's triangle normals add up to its area; a vessel wall's nearly cancel out. Only
@@ -140,10 +142,13 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
       {
         face = sums.try_emplace(mesh.faceIds[t]).first;
       }
-      const auto& tri = mesh.triangles[t];
-      const Vec3 n = (mesh.points[tri[1]] - mesh.points[tri[0]]).cross(mesh.points[tri[2]] - mesh.points[tri[0]]);
+      const Vec3 n = crossProduct(t);
       face->second.vector += n;
       face->second.area += n.norm();
+      if (triangleNormals)
+      {
+        (*triangleNormals)[t] = unit(n);
+      }
     }
     std::map<int, std::vector<int>> screened; // by face id: the triangles, gathered in one pass
     for (const auto& [faceId, sum] : sums)
@@ -207,8 +212,16 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
   {
     xs.push_back(ends[e].position.x());
   }
-  for (size_t t = 0; t < mesh.triangles.size() && !byX.empty(); ++t)
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
   {
+    if (triangleNormals)
+    {
+      (*triangleNormals)[t] = unit(crossProduct(t));
+    }
+    if (byX.empty())
+    {
+      continue;
+    }
     const auto& tri = mesh.triangles[t];
     const Vec3 c = (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0;
     for (size_t k = std::lower_bound(xs.begin(), xs.end(), c.x() - reach) - xs.begin();
@@ -223,7 +236,7 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
       const double axial = d.dot(end.outward);
       const double radial = (d - axial * end.outward).norm();
       if (radial < 1.5 * end.radius && std::abs(axial) < 2.0 * end.radius &&
-        std::abs(triangleNormal(mesh, static_cast<int>(t)).dot(end.outward)) > 0.95)
+        std::abs((triangleNormals ? (*triangleNormals)[t] : unit(crossProduct(t))).dot(end.outward)) > 0.95)
       {
         candidatesOf[byX[k]].push_back(static_cast<int>(t));
         if (radial < seedRadial[byX[k]])
@@ -301,10 +314,10 @@ std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh)
   return caps;
 }
 
-SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& mesh)
+SurfaceBinding SurfaceBinding::bind(const VesselTree& tree, const SurfaceMesh& mesh, bool keepTriangleNormals)
 {
   SurfaceBinding binding;
-  binding.Caps = detectCaps(tree, mesh);
+  binding.Caps = detectCaps(tree, mesh, keepTriangleNormals ? &binding.TriangleNormals : nullptr);
   binding.Vertices.resize(mesh.points.size());
   // Cap vertices (rim included) go to the end their cap closes; only the others are searched for.
   for (size_t c = 0; c < binding.Caps.size(); ++c)

@@ -52,10 +52,16 @@ struct VertexBinding
 class SurfaceBinding
 {
 public:
-  static SurfaceBinding bind(const VesselTree& tree, const SurfaceMesh& mesh);
+  /** `keepTriangleNormals`: false for a binding no tool morphs with (no triangleNormals()). */
+  static SurfaceBinding bind(const VesselTree& tree, const SurfaceMesh& mesh, bool keepTriangleNormals = true);
 
   const HugeVector<VertexBinding>& vertices() const { return Vertices; }
   const std::vector<Cap>& caps() const { return Caps; }
+  /**
+   * Each triangle's unit normal at rest (triangleNormals()'s), found with the caps: the tools'
+   * turned-triangle check compares against them, and unmoved triangles keep them as cell normals.
+   */
+  const HugeVector<Vec3>& triangleNormals() const { return TriangleNormals; }
 
   /**
    * Lumen radius measured from the surface at every point of every branch: the median
@@ -73,10 +79,14 @@ public:
 private:
   HugeVector<VertexBinding> Vertices;
   std::vector<Cap> Caps;
+  HugeVector<Vec3> TriangleNormals;
 };
 
-/** Finds the planar caps: faces with face ids, or planar regions facing along an end's tangent. */
-std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh);
+/**
+ * Finds the planar caps: faces with face ids, or planar regions facing along an end's tangent.
+ * `triangleNormals`, when given, receives every triangle's unit normal (triangleNormals()'s).
+ */
+std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh, HugeVector<Vec3>* triangleNormals = nullptr);
 }
 
 #endif

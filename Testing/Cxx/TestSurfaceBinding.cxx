@@ -190,6 +190,43 @@ TEST(SurfaceBinding, TubeVerticesBindAtTheirRadius)
   EXPECT_EQ(wall, static_cast<int>(mesh.points.size()) - 2 * (1 + (p.resolution / 8) * p.resolution));
 }
 
+TEST(SurfaceBinding, TriangleNormalsComeWithTheCaps)
+{
+  // Found in the pass that screens the faces, or in the one that looks for the caps without them.
+  VesselParameters p;
+  p.length = 10.0;
+  const auto c = idealizedCenterline(p);
+  auto mesh = sweptTube(c, p.resolution);
+  const auto tree = VesselTree::fromCenterlines(fromIdealized(c, true));
+  for (const bool withFaceIds : { true, false })
+  {
+    if (!withFaceIds)
+    {
+      mesh.faceIds.clear();
+    }
+    const auto binding = SurfaceBinding::bind(tree, mesh);
+    const auto expected = triangleNormals(mesh.points, mesh.triangles);
+    ASSERT_EQ(binding.triangleNormals().size(), mesh.triangles.size());
+    int capTriangles = 0;
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    {
+      EXPECT_EQ(binding.triangleNormals()[t], expected[t]) << "triangle " << t;
+      EXPECT_NEAR(binding.triangleNormals()[t].norm(), 1.0, 1e-12);
+      // A straight tube: the caps face along it, the wall across it.
+      const double along = std::abs(binding.triangleNormals()[t].z());
+      capTriangles += along > 1.0 - 1e-12;
+      EXPECT_TRUE(along > 1.0 - 1e-12 || along < 1e-9) << "triangle " << t;
+    }
+    size_t inCaps = 0;
+    for (const auto& cap : binding.caps())
+    {
+      inCaps += cap.triangles.size();
+    }
+    EXPECT_EQ(capTriangles, static_cast<int>(inCaps));
+    EXPECT_EQ(inCaps, static_cast<size_t>(2 * (2 * p.resolution * (p.resolution / 8 - 1) + p.resolution)));
+  }
+}
+
 TEST(SurfaceBinding, CapsFoundWithoutFaceIds)
 {
   VesselParameters p;
