@@ -1342,23 +1342,6 @@ void SectionIndex::span(int t, int b, double& begin, double& end) const
   }
 }
 
-bool SectionIndex::spans(int t, int b, double s, double margin) const
-{
-  const auto& vertices = Binding.vertices();
-  bool wall = false, before = false, after = false; // a wall vertex of b; a vertex of b within s + margin; within s - margin
-  for (auto id : Mesh.triangles[t])
-  {
-    const auto& v = vertices[id];
-    if (v.branch == b)
-    {
-      wall = wall || v.cap < 0;
-      before = before || v.s <= s + margin;
-      after = after || v.s >= s - margin;
-    }
-  }
-  return wall && before && after;
-}
-
 void SectionIndex::triangles(int b, double s, double margin, std::vector<int>& out, double searched) const
 {
   out.clear();

@@ -217,7 +217,23 @@ public:
    */
   void triangles(int branch, double s, double margin, std::vector<int>& out, double searched = -1.0) const;
   /** Whether triangle t is a wall triangle of `branch` whose span reaches within `margin` of s. */
-  bool spans(int t, int branch, double s, double margin) const;
+  bool spans(int t, int branch, double s, double margin) const
+  {
+    // (inline: a walk asks it of every triangle it enters)
+    const auto& vertices = Binding.vertices();
+    bool wall = false, before = false, after = false; // a wall vertex of b; within s + margin; within s - margin
+    for (auto id : Mesh.triangles[t])
+    {
+      const auto& v = vertices[id];
+      if (v.branch == branch)
+      {
+        wall = wall || v.cap < 0;
+        before = before || v.s <= s + margin;
+        after = after || v.s >= s - margin;
+      }
+    }
+    return wall && before && after;
+  }
   /**
    * A triangle of `branch` whose span begins within `margin` of s that `accept`s, or -1: those
    * beginning nearest s first (bucket by bucket, down from s, then up). The buckets within
