@@ -221,7 +221,7 @@ public:
   {
     // (inline: a walk asks it of every triangle it enters)
     const auto& vertices = Binding.vertices();
-    bool wall = false, before = false, after = false; // a wall vertex of b; within s + margin; within s - margin
+    bool wall = false, before = false, after = false; // a wall vertex; one within s + margin; within s - margin
     for (auto id : Mesh.triangles[t])
     {
       const auto& v = vertices[id];
