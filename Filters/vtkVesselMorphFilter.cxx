@@ -491,7 +491,8 @@ int vtkVesselMorphFilter::RequestData(
     }
     const int folded = movedNormals
       ? movedNormals->turned()
-      : vesselmorph::turnedTriangles(model.Mesh.triangles, points, moved, model.Binding.triangleNormals(), triangleNormals);
+      : vesselmorph::turnedTriangles(
+          model.Mesh.triangles, points, moved, model.Binding.triangleNormals(), triangleNormals);
     if (folded > 0)
     {
       vtkWarningMacro(<< folded << " triangles turn inside out with these parameters: "

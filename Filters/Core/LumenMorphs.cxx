@@ -1530,7 +1530,8 @@ std::vector<SectionChange> SectionMonitor::changes(ArrayView<Vec3> after, ArrayV
         Detours += detours;
         loop = true;
       }
-      else if (place.loop && followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, detours, positions, summed, others))
+      else if (place.loop &&
+        followLoop(Index, after, Mesh.triangles, place.cut, plane, inSpan, detours, positions, summed, others))
       {
         ++Followed;
         Detours += detours;

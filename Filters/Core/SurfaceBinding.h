@@ -86,7 +86,8 @@ private:
  * Finds the planar caps: faces with face ids, or planar regions facing along an end's tangent.
  * `triangleNormals`, when given, receives every triangle's unit normal (triangleNormals()'s).
  */
-std::vector<Cap> detectCaps(const VesselTree& tree, const SurfaceMesh& mesh, HugeVector<Vec3>* triangleNormals = nullptr);
+std::vector<Cap> detectCaps(
+  const VesselTree& tree, const SurfaceMesh& mesh, HugeVector<Vec3>* triangleNormals = nullptr);
 }
 
 #endif
