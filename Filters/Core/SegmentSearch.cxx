@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace vesselmorph
 {
@@ -277,6 +278,93 @@ void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candi
   });
 }
 
+// The nearest-segment kernels below, on x86-64 with GCC, are compiled for any processor (a vector
+// of four doubles in two SSE2 halves) and for AVX (in one register); the library picks the one
+// the processor runs when it loads. The same operations in the same order either way (no fused
+// multiply-adds): the same bits. (Clang, which the sanitizer build uses, compiles only the first,
+// so that the tests there check it.)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define VESSELMORPH_AVX_CLONES __attribute__((target_clones("avx", "default")))
+#else
+#define VESSELMORPH_AVX_CLONES
+#endif
+
+namespace
+{
+using Lanes = double __attribute__((vector_size(4 * sizeof(double)))); // four lanes, one value each
+__attribute__((always_inline)) inline Lanes lanes(const std::vector<double>& field, size_t k)
+{
+  Lanes v;
+  std::memcpy(&v, &field[k], sizeof v);
+  return v;
+}
+// (std::max and std::min lane by lane: the choices score()'s std::clamp makes)
+__attribute__((always_inline)) inline Lanes lanesMax(Lanes a, Lanes b) { return a < b ? b : a; }
+__attribute__((always_inline)) inline Lanes lanesMin(Lanes a, Lanes b) { return b < a ? b : a; }
+__attribute__((always_inline)) inline Lanes lanesSqrt(Lanes v) { return Lanes{ std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3]) }; }
+__attribute__((always_inline)) inline Lanes all(double x) { return Lanes{ x, x, x, x }; }
+}
+
+__attribute__((always_inline)) inline void SegmentSearch::CellCandidates::scoreRun(
+  int r, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const
+{
+  // score()'s arithmetic, the run's four segments at once in vector lanes (the same roundings).
+  const size_t k = static_cast<size_t>(r) * Quad;
+  const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
+  const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
+  const Lanes qx = all(q.x()), qy = all(q.y()), qz = all(q.z());
+  const Lanes t = lanesMin(
+    lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(InverseLength2, k), all(0.0)), all(1.0));
+  const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
+  const Lanes d2 = dx * dx + dy * dy + dz * dz;
+  const Lanes radius = (all(1.0) - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
+  const Lanes score2 = d2 / (radius * radius);
+  for (int j = 0; j < Quad; ++j)
+  {
+    if (score2[j] < bestScore2 || (score2[j] == bestScore2 && Index[k + j] < best.segment))
+    {
+      bestScore2 = score2[j];
+      bestDistance2 = d2[j];
+      best.segment = Index[k + j];
+      best.t = t[j];
+    }
+  }
+}
+
+VESSELMORPH_AVX_CLONES SegmentSearch::Nearest SegmentSearch::CellCandidates::nearest(size_t cell, const Vec3& q) const
+{
+  // The cell's runs in the list's order, four chords at a time in vector lanes; a run is scored
+  // unless its bound at q is above the best so far, and none is after one whose least is.
+  Nearest best;
+  double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
+  for (size_t k = Start[cell]; k < Start[cell + 1]; k += Quad)
+  {
+    const Lanes ax = lanes(ChordAX, k), ay = lanes(ChordAY, k), az = lanes(ChordAZ, k);
+    const Lanes abx = lanes(ChordABX, k), aby = lanes(ChordABY, k), abz = lanes(ChordABZ, k);
+    const Lanes qx = all(q.x()), qy = all(q.y()), qz = all(q.z());
+    const Lanes t = lanesMin(
+      lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(ChordInverseLength2, k), all(0.0)),
+      all(1.0));
+    const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
+    const Lanes gap = lanesMax(lanesSqrt(dx * dx + dy * dy + dz * dz) * all(1.0 - 1e-9) - lanes(Deviation, k), all(0.0));
+    const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * all(1.0 - 1e-9);
+    for (size_t j = 0; j < Quad; ++j)
+    {
+      if (Least[k + j] > bestScore2)
+      {
+        best.distance = std::sqrt(bestDistance2);
+        return best; // nor can any after it
+      }
+      if (!(bound2[j] > bestScore2))
+      {
+        scoreRun(RunIndex[k + j], q, best, bestScore2, bestDistance2);
+      }
+    }
+  }
+  best.distance = std::sqrt(bestDistance2);
+  return best;
+}
+
 void SegmentSearch::nearestOfEach(ArrayView<Vec3> points, const std::function<bool(size_t)>& wanted,
   const std::function<void(size_t, const Nearest&)>& found, double cellSize) const
 {
@@ -433,69 +521,5 @@ SegmentSearch::CellCandidates::CellCandidates(
     }
   }
   Start.push_back(Least.size());
-}
-
-namespace
-{
-using Lanes = Eigen::Array<double, 4, 1>;
-Eigen::Map<const Lanes> lanes(const std::vector<double>& field, size_t k) { return Eigen::Map<const Lanes>(&field[k]); }
-}
-
-inline void SegmentSearch::CellCandidates::scoreRun(
-  int r, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const
-{
-  // score()'s arithmetic, the run's four segments at once in vector lanes (the same roundings).
-  const size_t k = static_cast<size_t>(r) * Quad;
-  const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
-  const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
-  const Lanes t =
-    (((q.x() - ax) * abx + (q.y() - ay) * aby + (q.z() - az) * abz) * lanes(InverseLength2, k)).max(0.0).min(1.0);
-  const Lanes dx = ax + t * abx - q.x(), dy = ay + t * aby - q.y(), dz = az + t * abz - q.z();
-  const Lanes d2 = dx * dx + dy * dy + dz * dz;
-  const Lanes radius = (1.0 - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
-  const Lanes score2 = d2 / (radius * radius);
-  for (int j = 0; j < Quad; ++j)
-  {
-    if (score2[j] < bestScore2 || (score2[j] == bestScore2 && Index[k + j] < best.segment))
-    {
-      bestScore2 = score2[j];
-      bestDistance2 = d2[j];
-      best.segment = Index[k + j];
-      best.t = t[j];
-    }
-  }
-}
-
-SegmentSearch::Nearest SegmentSearch::CellCandidates::nearest(size_t cell, const Vec3& q) const
-{
-  // The cell's runs in the list's order, four chords at a time in vector lanes; a run is scored
-  // unless its bound at q is above the best so far, and none is after one whose least is.
-  Nearest best;
-  double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
-  for (size_t k = Start[cell]; k < Start[cell + 1]; k += Quad)
-  {
-    const Lanes ax = lanes(ChordAX, k), ay = lanes(ChordAY, k), az = lanes(ChordAZ, k);
-    const Lanes abx = lanes(ChordABX, k), aby = lanes(ChordABY, k), abz = lanes(ChordABZ, k);
-    const Lanes t = (((q.x() - ax) * abx + (q.y() - ay) * aby + (q.z() - az) * abz) * lanes(ChordInverseLength2, k))
-                      .max(0.0)
-                      .min(1.0);
-    const Lanes dx = ax + t * abx - q.x(), dy = ay + t * aby - q.y(), dz = az + t * abz - q.z();
-    const Lanes gap = ((dx * dx + dy * dy + dz * dz).sqrt() * (1.0 - 1e-9) - lanes(Deviation, k)).max(0.0);
-    const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * (1.0 - 1e-9);
-    for (size_t j = 0; j < Quad; ++j)
-    {
-      if (Least[k + j] > bestScore2)
-      {
-        best.distance = std::sqrt(bestDistance2);
-        return best; // nor can any after it
-      }
-      if (!(bound2[j] > bestScore2))
-      {
-        scoreRun(RunIndex[k + j], q, best, bestScore2, bestDistance2);
-      }
-    }
-  }
-  best.distance = std::sqrt(bestDistance2);
-  return best;
 }
 }
