@@ -301,7 +301,10 @@ __attribute__((always_inline)) inline Lanes lanes(const std::vector<double>& fie
 // (std::max and std::min lane by lane: the choices score()'s std::clamp makes)
 __attribute__((always_inline)) inline Lanes lanesMax(Lanes a, Lanes b) { return a < b ? b : a; }
 __attribute__((always_inline)) inline Lanes lanesMin(Lanes a, Lanes b) { return b < a ? b : a; }
-__attribute__((always_inline)) inline Lanes lanesSqrt(Lanes v) { return Lanes{ std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3]) }; }
+__attribute__((always_inline)) inline Lanes lanesSqrt(Lanes v)
+{
+  return Lanes{ std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3]) };
+}
 __attribute__((always_inline)) inline Lanes all(double x) { return Lanes{ x, x, x, x }; }
 }
 
@@ -346,7 +349,8 @@ VESSELMORPH_AVX_CLONES SegmentSearch::Nearest SegmentSearch::CellCandidates::nea
       lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(ChordInverseLength2, k), all(0.0)),
       all(1.0));
     const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
-    const Lanes gap = lanesMax(lanesSqrt(dx * dx + dy * dy + dz * dz) * all(1.0 - 1e-9) - lanes(Deviation, k), all(0.0));
+    const Lanes gap =
+      lanesMax(lanesSqrt(dx * dx + dy * dy + dz * dz) * all(1.0 - 1e-9) - lanes(Deviation, k), all(0.0));
     const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * all(1.0 - 1e-9);
     for (size_t j = 0; j < Quad; ++j)
     {
