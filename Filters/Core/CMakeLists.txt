@@ -16,10 +16,10 @@ add_library(VesselMorphCore STATIC
 target_include_directories(VesselMorphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(VesselMorphCore PUBLIC Eigen3::Eigen)
 target_compile_options(VesselMorphCore PRIVATE -Wall -Wextra)
-# The nearest-segment kernels work on vectors of four doubles, compiled (with GCC) for any x86-64
-# and for AVX, picked when the library loads: square roots that need not set errno go in vector
-# lanes, and the helpers that return those vectors are internal (no ABI to keep).
-set_source_files_properties(SegmentSearch.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
+# The nearest-segment and Newton kernels work on vectors of four doubles (Lanes.h): square roots
+# that need not set errno go in vector lanes, and the helpers that return those vectors are
+# internal (no ABI to keep).
+set_source_files_properties(SegmentSearch.cxx OrientedParticles.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
 
 # 0D hemodynamics: svZeroDSolver-compatible solver and model builder.
 add_subdirectory(ZeroD)

@@ -1,5 +1,7 @@
 #include "OrientedParticles.h"
 
+#include "Lanes.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -51,18 +53,16 @@ namespace
  * form's. A lane stops once converged or out of the maximum's basin (a step longer than half a
  * radian, an indefinite Hessian); a lane not converged takes the closed form.
  */
-constexpr int Lanes = 4;
+constexpr int LaneCount = 4;
 constexpr int MaxNewtonSteps = 5;
 
-// (flatten: GCC left Eigen's lane sums out of line, a call for each entry of B; 7 % of a
-// coronary drag)
-__attribute__((flatten)) void newtonLanes(
-  const Eigen::Matrix3d* const A[Lanes], Eigen::Quaterniond* const Q[Lanes], Eigen::Matrix3d* const R[Lanes])
+// (Which lanes converged, bit l for lane l: only theirs are written, the caller takes the closed
+// form for the others.)
+VESSELMORPH_AVX_CLONES int newtonLanes(const Eigen::Matrix3d* const A[LaneCount],
+  Eigen::Quaterniond* const Q[LaneCount], Eigen::Matrix3d* const R[LaneCount])
 {
-  using Lane = Eigen::Array<double, Lanes, 1>; // one matrix's value in each lane
-  using Flags = Eigen::Array<bool, Lanes, 1>;
-  Lane a[9], r[9], qw, qx, qy, qz;
-  for (int l = 0; l < Lanes; ++l)
+  Lanes a[9], r[9], qw, qx, qy, qz; // one matrix's value in each lane
+  for (int l = 0; l < LaneCount; ++l)
   {
     qw[l] = Q[l]->w(), qx[l] = Q[l]->x(), qy[l] = Q[l]->y(), qz[l] = Q[l]->z();
     for (int k = 0; k < 9; ++k)
@@ -71,47 +71,55 @@ __attribute__((flatten)) void newtonLanes(
       r[k][l] = (*R[l])(k / 3, k % 3);
     }
   }
-  Flags going = Flags::Constant(true), converged = Flags::Constant(false);
-  for (int step = 0; step < MaxNewtonSteps && going.any(); ++step)
+  LaneMask going = { -1, -1, -1, -1 }, converged = { 0, 0, 0, 0 };
+  for (int step = 0; step < MaxNewtonSteps && anyLane(going); ++step)
   {
     // B = R^T A.
-    auto b = [&](int i, int j) -> Lane { return r[i] * a[j] + r[3 + i] * a[3 + j] + r[6 + i] * a[6 + j]; };
-    const Lane b00 = b(0, 0), b01 = b(0, 1), b02 = b(0, 2), b10 = b(1, 0), b11 = b(1, 1), b12 = b(1, 2),
-               b20 = b(2, 0), b21 = b(2, 1), b22 = b(2, 2);
-    const Lane g0 = b21 - b12, g1 = b02 - b20, g2 = b10 - b01;
-    const Lane t = b00 + b11 + b22;
-    const Lane h00 = t - b00, h11 = t - b11, h22 = t - b22;
-    const Lane h01 = -0.5 * (b01 + b10), h02 = -0.5 * (b02 + b20), h12 = -0.5 * (b12 + b21);
-    const Lane c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22, c02 = h01 * h12 - h02 * h11;
-    const Lane det = h00 * c00 + h01 * c01 + h02 * c02;
-    const Lane c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = h00 * h11 - h01 * h01;
-    const Lane inverse = det.inverse();
-    const Lane w0 = (c00 * g0 + c01 * g1 + c02 * g2) * inverse, w1 = (c01 * g0 + c11 * g1 + c12 * g2) * inverse,
-               w2 = (c02 * g0 + c12 * g1 + c22 * g2) * inverse;
-    const Lane length2 = w0 * w0 + w1 * w1 + w2 * w2;
+    Lanes b[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        b[i][j] = r[i] * a[j] + r[3 + i] * a[3 + j] + r[6 + i] * a[6 + j];
+      }
+    }
+    const Lanes b00 = b[0][0], b01 = b[0][1], b02 = b[0][2], b10 = b[1][0], b11 = b[1][1], b12 = b[1][2],
+                b20 = b[2][0], b21 = b[2][1], b22 = b[2][2];
+    const Lanes g0 = b21 - b12, g1 = b02 - b20, g2 = b10 - b01;
+    const Lanes t = b00 + b11 + b22;
+    const Lanes h00 = t - b00, h11 = t - b11, h22 = t - b22;
+    const Lanes h01 = -0.5 * (b01 + b10), h02 = -0.5 * (b02 + b20), h12 = -0.5 * (b12 + b21);
+    const Lanes c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22, c02 = h01 * h12 - h02 * h11;
+    const Lanes det = h00 * c00 + h01 * c01 + h02 * c02;
+    const Lanes c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = h00 * h11 - h01 * h01;
+    const Lanes inverse = 1.0 / det;
+    const Lanes w0 = (c00 * g0 + c01 * g1 + c02 * g2) * inverse, w1 = (c01 * g0 + c11 * g1 + c12 * g2) * inverse,
+                w2 = (c02 * g0 + c12 * g1 + c22 * g2) * inverse;
+    const Lanes length2 = w0 * w0 + w1 * w1 + w2 * w2;
     // (Sylvester's criterion: the leading minors positive)
-    const Flags moves = going && h00 > 0.0 && c00 > 0.0 && det > 0.0 && length2 < 0.25;
+    const LaneMask moves = going & (h00 > 0.0) & (c00 > 0.0) & (det > 0.0) & (length2 < 0.25);
     // exp([w]x) to second order, as a unit quaternion: R stays a rotation to rounding.
-    const Lane x = 0.5 * w0, y = 0.5 * w1, z = 0.5 * w2;
-    Lane nw = qw - qx * x - qy * y - qz * z, nx = qw * x + qx + qy * z - qz * y, ny = qw * y + qy + qz * x - qx * z,
-         nz = qw * z + qz + qx * y - qy * x;
-    const Lane unit = (nw * nw + nx * nx + ny * ny + nz * nz).rsqrt();
+    const Lanes x = 0.5 * w0, y = 0.5 * w1, z = 0.5 * w2;
+    Lanes nw = qw - qx * x - qy * y - qz * z, nx = qw * x + qx + qy * z - qz * y, ny = qw * y + qy + qz * x - qx * z,
+          nz = qw * z + qz + qx * y - qy * x;
+    const Lanes unit = 1.0 / lanesSqrt(nw * nw + nx * nx + ny * ny + nz * nz);
     nw *= unit, nx *= unit, ny *= unit, nz *= unit;
-    const Lane tx = 2.0 * nx, ty = 2.0 * ny, tz = 2.0 * nz;
-    const Lane twx = tx * nw, twy = ty * nw, twz = tz * nw, txx = tx * nx, txy = ty * nx, txz = tz * nx, tyy = ty * ny,
-               tyz = tz * ny, tzz = tz * nz;
-    const Lane turned[9] = { 1.0 - (tyy + tzz), txy - twz, txz + twy, txy + twz, 1.0 - (txx + tzz), tyz - twx,
+    const Lanes tx = 2.0 * nx, ty = 2.0 * ny, tz = 2.0 * nz;
+    const Lanes twx = tx * nw, twy = ty * nw, twz = tz * nw, txx = tx * nx, txy = ty * nx, txz = tz * nx,
+                tyy = ty * ny, tyz = tz * ny, tzz = tz * nz;
+    const Lanes turned[9] = { 1.0 - (tyy + tzz), txy - twz, txz + twy, txy + twz, 1.0 - (txx + tzz), tyz - twx,
       txz - twy, tyz + twx, 1.0 - (txx + tyy) };
     for (int k = 0; k < 9; ++k)
     {
-      r[k] = moves.select(turned[k], r[k]);
+      r[k] = moves ? turned[k] : r[k];
     }
-    qw = moves.select(nw, qw), qx = moves.select(nx, qx), qy = moves.select(ny, qy), qz = moves.select(nz, qz);
+    qw = moves ? nw : qw, qx = moves ? nx : qx, qy = moves ? ny : qy, qz = moves ? nz : qz;
     // Newton's error after a step is of order |w|^2.
-    converged = converged || (moves && length2 < 1e-16);
-    going = moves && length2 >= 1e-16;
+    converged = converged | (moves & (length2 < 1e-16));
+    going = moves & (length2 >= 1e-16);
   }
-  for (int l = 0; l < Lanes; ++l)
+  int done = 0;
+  for (int l = 0; l < LaneCount; ++l)
   {
     if (converged[l])
     {
@@ -120,13 +128,10 @@ __attribute__((flatten)) void newtonLanes(
         (*R[l])(k / 3, k % 3) = r[k][l];
       }
       *Q[l] = Eigen::Quaterniond(qw[l], qx[l], qy[l], qz[l]);
-    }
-    else
-    {
-      *R[l] = polarRotation(*A[l]);
-      *Q[l] = Eigen::Quaterniond(*R[l]);
+      done |= 1 << l;
     }
   }
+  return done;
 }
 }
 
@@ -140,15 +145,15 @@ Eigen::Matrix3d polarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& n
 
 void polarRotations(const Eigen::Matrix3d* A, Eigen::Quaterniond* Q, Eigen::Matrix3d* R, size_t count)
 {
-  for (size_t first = 0; first < count; first += Lanes)
+  for (size_t first = 0; first < count; first += LaneCount)
   {
     // A last, partial group repeats its last matrix in the spare lanes, on copies.
-    Eigen::Quaterniond spareQ[Lanes];
-    Eigen::Matrix3d spareR[Lanes];
-    const Eigen::Matrix3d* lanesA[Lanes];
-    Eigen::Quaterniond* lanesQ[Lanes];
-    Eigen::Matrix3d* lanesR[Lanes];
-    for (size_t l = 0; l < Lanes; ++l)
+    Eigen::Quaterniond spareQ[LaneCount];
+    Eigen::Matrix3d spareR[LaneCount];
+    const Eigen::Matrix3d* lanesA[LaneCount];
+    Eigen::Quaterniond* lanesQ[LaneCount];
+    Eigen::Matrix3d* lanesR[LaneCount];
+    for (size_t l = 0; l < LaneCount; ++l)
     {
       const size_t i = std::min(first + l, count - 1);
       const bool spare = first + l >= count;
@@ -156,7 +161,15 @@ void polarRotations(const Eigen::Matrix3d* A, Eigen::Quaterniond* Q, Eigen::Matr
       lanesQ[l] = spare ? &(spareQ[l] = Q[i]) : &Q[i];
       lanesR[l] = spare ? &(spareR[l] = R[i]) : &R[i];
     }
-    newtonLanes(lanesA, lanesQ, lanesR);
+    const int converged = newtonLanes(lanesA, lanesQ, lanesR);
+    for (int l = 0; l < LaneCount; ++l)
+    {
+      if (!(converged & (1 << l)))
+      {
+        *lanesR[l] = polarRotation(*lanesA[l]);
+        *lanesQ[l] = Eigen::Quaterniond(*lanesR[l]);
+      }
+    }
   }
 }
 

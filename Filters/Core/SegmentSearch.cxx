@@ -1,6 +1,7 @@
 #include "SegmentSearch.h"
 
 #include "HugePages.h"
+#include "Lanes.h"
 #include "Parallel.h"
 
 #include <algorithm>
@@ -278,36 +279,18 @@ void SegmentSearch::candidates(const Vec3& lo, const Vec3& hi, std::vector<Candi
   });
 }
 
-// The nearest-segment kernels below, on x86-64 with GCC, are compiled for any processor (a vector
-// of four doubles in two SSE2 halves) and for AVX (in one register); the library picks the one
-// the processor runs when it loads. The same operations in the same order either way (no fused
-// multiply-adds): the same bits. (Clang, which the sanitizer build uses, compiles only the first,
-// so that the tests there check it.)
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define VESSELMORPH_AVX_CLONES __attribute__((target_clones("avx", "default")))
-#else
-#define VESSELMORPH_AVX_CLONES
-#endif
-
 namespace
 {
-using Lanes = double __attribute__((vector_size(4 * sizeof(double)))); // four lanes, one value each
+// A field's four values from k, in lanes.
 __attribute__((always_inline)) inline Lanes lanes(const std::vector<double>& field, size_t k)
 {
   Lanes v;
   std::memcpy(&v, &field[k], sizeof v);
   return v;
 }
-// (std::max and std::min lane by lane: the choices score()'s std::clamp makes)
-__attribute__((always_inline)) inline Lanes lanesMax(Lanes a, Lanes b) { return a < b ? b : a; }
-__attribute__((always_inline)) inline Lanes lanesMin(Lanes a, Lanes b) { return b < a ? b : a; }
-__attribute__((always_inline)) inline Lanes lanesSqrt(Lanes v)
-{
-  return Lanes{ std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3]) };
-}
-__attribute__((always_inline)) inline Lanes all(double x) { return Lanes{ x, x, x, x }; }
 }
 
+// (The kernels below: Lanes.h's two forms.)
 __attribute__((always_inline)) inline void SegmentSearch::CellCandidates::scoreRun(
   int r, const Vec3& q, Nearest& best, double& bestScore2, double& bestDistance2) const
 {
@@ -315,12 +298,13 @@ __attribute__((always_inline)) inline void SegmentSearch::CellCandidates::scoreR
   const size_t k = static_cast<size_t>(r) * Quad;
   const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
   const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
-  const Lanes qx = all(q.x()), qy = all(q.y()), qz = all(q.z());
+  const Lanes qx = allLanes(q.x()), qy = allLanes(q.y()), qz = allLanes(q.z());
   const Lanes t = lanesMin(
-    lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(InverseLength2, k), all(0.0)), all(1.0));
+    lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(InverseLength2, k), allLanes(0.0)),
+    allLanes(1.0));
   const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
   const Lanes d2 = dx * dx + dy * dy + dz * dz;
-  const Lanes radius = (all(1.0) - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
+  const Lanes radius = (allLanes(1.0) - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
   const Lanes score2 = d2 / (radius * radius);
   for (int j = 0; j < Quad; ++j)
   {
@@ -344,14 +328,14 @@ VESSELMORPH_AVX_CLONES SegmentSearch::Nearest SegmentSearch::CellCandidates::nea
   {
     const Lanes ax = lanes(ChordAX, k), ay = lanes(ChordAY, k), az = lanes(ChordAZ, k);
     const Lanes abx = lanes(ChordABX, k), aby = lanes(ChordABY, k), abz = lanes(ChordABZ, k);
-    const Lanes qx = all(q.x()), qy = all(q.y()), qz = all(q.z());
+    const Lanes qx = allLanes(q.x()), qy = allLanes(q.y()), qz = allLanes(q.z());
     const Lanes t = lanesMin(
-      lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(ChordInverseLength2, k), all(0.0)),
-      all(1.0));
+      lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(ChordInverseLength2, k), allLanes(0.0)),
+      allLanes(1.0));
     const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
     const Lanes gap =
-      lanesMax(lanesSqrt(dx * dx + dy * dy + dz * dz) * all(1.0 - 1e-9) - lanes(Deviation, k), all(0.0));
-    const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * all(1.0 - 1e-9);
+      lanesMax(lanesSqrt(dx * dx + dy * dy + dz * dz) * allLanes(1.0 - 1e-9) - lanes(Deviation, k), allLanes(0.0));
+    const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * allLanes(1.0 - 1e-9);
     for (size_t j = 0; j < Quad; ++j)
     {
       if (Least[k + j] > bestScore2)
