@@ -5,6 +5,7 @@
 #include "Parallel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -288,6 +289,21 @@ __attribute__((always_inline)) inline Lanes lanes(const std::vector<double>& fie
   std::memcpy(&v, &field[k], sizeof v);
   return v;
 }
+
+/**
+ * The points of four segments (lanes from k of the fields a x, y, z, ab x, y, z and the inverse
+ * squared length of ab) closest to q: their parameters t along ab, and their offsets d from q.
+ */
+__attribute__((always_inline)) inline void closestPoints(const std::array<const std::vector<double>*, 7>& fields,
+  size_t k, const Vec3& q, Lanes& t, Lanes& dx, Lanes& dy, Lanes& dz)
+{
+  const Lanes ax = lanes(*fields[0], k), ay = lanes(*fields[1], k), az = lanes(*fields[2], k);
+  const Lanes abx = lanes(*fields[3], k), aby = lanes(*fields[4], k), abz = lanes(*fields[5], k);
+  const Lanes qx = allLanes(q.x()), qy = allLanes(q.y()), qz = allLanes(q.z());
+  t = lanesMin(lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(*fields[6], k), allLanes(0.0)),
+    allLanes(1.0));
+  dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
+}
 }
 
 // (The kernels below: Lanes.h's two forms.)
@@ -296,13 +312,8 @@ __attribute__((always_inline)) inline void SegmentSearch::CellCandidates::scoreR
 {
   // score()'s arithmetic, the run's four segments at once in vector lanes (the same roundings).
   const size_t k = static_cast<size_t>(r) * Quad;
-  const Lanes ax = lanes(AX, k), ay = lanes(AY, k), az = lanes(AZ, k);
-  const Lanes abx = lanes(ABX, k), aby = lanes(ABY, k), abz = lanes(ABZ, k);
-  const Lanes qx = allLanes(q.x()), qy = allLanes(q.y()), qz = allLanes(q.z());
-  const Lanes t = lanesMin(
-    lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(InverseLength2, k), allLanes(0.0)),
-    allLanes(1.0));
-  const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
+  Lanes t, dx, dy, dz;
+  closestPoints({ &AX, &AY, &AZ, &ABX, &ABY, &ABZ, &InverseLength2 }, k, q, t, dx, dy, dz);
   const Lanes d2 = dx * dx + dy * dy + dz * dz;
   const Lanes radius = (allLanes(1.0) - t) * lanes(RadiusA, k) + t * lanes(RadiusB, k);
   const Lanes score2 = d2 / (radius * radius);
@@ -326,13 +337,9 @@ VESSELMORPH_AVX_CLONES SegmentSearch::Nearest SegmentSearch::CellCandidates::nea
   double bestScore2 = std::numeric_limits<double>::infinity(), bestDistance2 = bestScore2;
   for (size_t k = Start[cell]; k < Start[cell + 1]; k += Quad)
   {
-    const Lanes ax = lanes(ChordAX, k), ay = lanes(ChordAY, k), az = lanes(ChordAZ, k);
-    const Lanes abx = lanes(ChordABX, k), aby = lanes(ChordABY, k), abz = lanes(ChordABZ, k);
-    const Lanes qx = allLanes(q.x()), qy = allLanes(q.y()), qz = allLanes(q.z());
-    const Lanes t = lanesMin(
-      lanesMax(((qx - ax) * abx + (qy - ay) * aby + (qz - az) * abz) * lanes(ChordInverseLength2, k), allLanes(0.0)),
-      allLanes(1.0));
-    const Lanes dx = ax + t * abx - qx, dy = ay + t * aby - qy, dz = az + t * abz - qz;
+    Lanes t, dx, dy, dz;
+    closestPoints(
+      { &ChordAX, &ChordAY, &ChordAZ, &ChordABX, &ChordABY, &ChordABZ, &ChordInverseLength2 }, k, q, t, dx, dy, dz);
     const Lanes gap =
       lanesMax(lanesSqrt(dx * dx + dy * dy + dz * dz) * allLanes(1.0 - 1e-9) - lanes(Deviation, k), allLanes(0.0));
     const Lanes bound2 = gap * gap * lanes(InverseMaxRadius2, k) * allLanes(1.0 - 1e-9);
